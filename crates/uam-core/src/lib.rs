@@ -1,0 +1,15 @@
+//! # uam-core
+//!
+//! The `no_std` core of the Navig8-UAM adaptive INDI project (Park,
+//! Ramirez-Serrano & Bisheban, Aerospace 2024): frames, parameters, the
+//! propeller mixer, control effectiveness and — in later modules — the
+//! INDI² + PD controller and its adaptive law. Everything here is plain data
+//! on fixed-size nalgebra types: no heap, no globals, no clocks.
+#![cfg_attr(not(feature = "std"), no_std)]
+
+pub mod effectiveness;
+pub mod math;
+pub mod mixer;
+pub mod params;
+
+pub use mixer::{Actuators, Matrix5, Matrix6x5, Vector5};

@@ -325,23 +325,26 @@ pub struct PayloadParams {
     pub attached: bool,
     /// Mass [kg].
     pub mass: f64,
-    /// Radius [m] (for plots only).
+    /// Radius [m]; the inertia is that of a solid sphere, `0.4·m·r²`
+    /// (1 kg, 0.05 m → 0.001 kg·m², paper Table 3).
     pub radius: f64,
-    /// Moment of inertia about each axis through its centre [kg·m²].
-    pub inertia: f64,
 }
 
 impl Default for PayloadParams {
     fn default() -> Self {
-        PayloadParams { attached: true, mass: 1.0, radius: 0.05, inertia: 0.001 }
+        PayloadParams { attached: true, mass: 1.0, radius: 0.05 }
     }
 }
 
 impl PayloadParams {
     pub fn validate(&self) -> Result<(), ParamError> {
         non_negative("payload.mass", self.mass)?;
-        non_negative("payload.radius", self.radius)?;
-        non_negative("payload.inertia", self.inertia)
+        non_negative("payload.radius", self.radius)
+    }
+
+    /// Solid-sphere moment of inertia of a payload of mass `mass` [kg·m²].
+    pub fn sphere_inertia(&self, mass: f64) -> f64 {
+        0.4 * mass * self.radius * self.radius
     }
 }
 

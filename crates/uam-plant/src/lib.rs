@@ -1,0 +1,17 @@
+//! # uam-plant
+//!
+//! The Navig8-UAM plant (SPEC §3): a floating UAV with a planar 3-DoF arm and
+//! a payload that can be attached or released at any time, propellers and
+//! tilt servos with first-order dynamics, an ideal joint servo, sensors with
+//! seeded noise, and ground-truth outputs (mass properties, true G and G⁻¹).
+//! Fixed-step RK4, deterministic, no heap per step.
+
+pub mod io;
+pub mod multibody;
+pub mod plant;
+pub mod rng;
+pub mod trim;
+
+pub use plant::{Plant, PlantError, PlantInputs, PlantSnapshot, PlantState, SensorReadings, Truth};
+pub use trim::{hover_trim, Trim};
+pub use uam_core::params::PlantParams;

@@ -1,0 +1,543 @@
+//! The plant: multibody dynamics + actuators + joint servo + sensors, on a
+//! fixed internal RK4 step (SPEC §3).
+//!
+//! * Actuators (SPEC §3.1): first-order motor speeds (τ = 30 ms) and tilt
+//!   servos (τ = 30 ms, rate limit 6 rad/s); commands clamped to range.
+//! * Joint servo: ideal stiff servo that prescribes
+//!   `q̈ = sat(ω_n²(q_cmd − q) − 2ζω_n q̇)` (computed torque on the full
+//!   coupled model); the arm's reaction on the UAV is simulated exactly.
+//! * [`Plant::advance`] takes whole internal steps `h` and, if the interval
+//!   is not a multiple of `h`, one final shorter RK4 step so that the plant
+//!   lands exactly on the requested time. Sensors are sampled once at the
+//!   end of every `advance`.
+
+use crate::multibody::{self, BaseAcceleration, BodyModel, Kinematics};
+use crate::rng::Rng;
+use core::fmt;
+use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+use uam_core::effectiveness::{g_inverse, g_matrix, GForm, MassProperties};
+use uam_core::math::euler_from_rotation;
+use uam_core::mixer::{control_from_actuators, Actuators, Matrix5, Mixer, Vector5};
+use uam_core::params::{ParamError, PlantParams};
+
+/// Errors of the plant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PlantError {
+    /// A parameter failed validation.
+    Param(ParamError),
+    /// An input was NaN or infinite; the state is untouched.
+    NonFiniteInput(&'static str),
+    /// An input was out of its range; the state is untouched.
+    InputOutOfRange(&'static str),
+    /// `advance` was asked for a negative or non-finite interval.
+    InvalidInterval,
+    /// The state became non-finite (the state is rolled back).
+    Diverged,
+}
+
+impl fmt::Display for PlantError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PlantError::Param(e) => write!(f, "{e}"),
+            PlantError::NonFiniteInput(n) => write!(f, "input `{n}` is NaN or infinite"),
+            PlantError::InputOutOfRange(n) => write!(f, "input `{n}` is out of range"),
+            PlantError::InvalidInterval => f.write_str("advance interval must be finite and >= 0"),
+            PlantError::Diverged => f.write_str("plant state became non-finite"),
+        }
+    }
+}
+
+impl std::error::Error for PlantError {}
+
+impl From<ParamError> for PlantError {
+    fn from(e: ParamError) -> Self {
+        PlantError::Param(e)
+    }
+}
+
+/// Continuous state of the plant.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantState {
+    /// Simulation time [s].
+    pub time: f64,
+    /// UAV CoM position, world ENU [m].
+    pub position: Vector3<f64>,
+    /// Body→world attitude.
+    pub attitude: UnitQuaternion<f64>,
+    /// UAV CoM velocity, world ENU [m/s].
+    pub velocity: Vector3<f64>,
+    /// Body rates (P, Q, R) [rad/s].
+    pub omega: Vector3<f64>,
+    /// Joint angles [rad].
+    pub q: Vector3<f64>,
+    /// Joint rates [rad/s].
+    pub qd: Vector3<f64>,
+    /// Actual propeller speeds and tilts.
+    pub actuators: Actuators,
+}
+
+impl PlantState {
+    /// At rest at `position` with attitude (φ, θ, ψ), arm pose `q`, actuators `act`.
+    pub fn at_rest(position: Vector3<f64>, euler: (f64, f64, f64), q: Vector3<f64>, act: Actuators) -> Self {
+        PlantState {
+            time: 0.0,
+            position,
+            attitude: UnitQuaternion::from_euler_angles(euler.0, euler.1, euler.2),
+            velocity: Vector3::zeros(),
+            omega: Vector3::zeros(),
+            q,
+            qd: Vector3::zeros(),
+            actuators: act,
+        }
+    }
+
+    /// Euler angles (φ, θ, ψ).
+    pub fn euler(&self) -> (f64, f64, f64) {
+        euler_from_rotation(self.attitude.to_rotation_matrix().matrix())
+    }
+}
+
+/// Inputs held over an `advance`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantInputs {
+    /// Actuator commands `[ω1, ω2, ω3, α1, α3]` (clamped to range).
+    pub actuator_cmd: Actuators,
+    /// Joint-angle commands [rad] (clamped to the joint limits).
+    pub q_cmd: [f64; 3],
+    /// Whether the payload is held.
+    pub payload_attached: bool,
+    /// Payload mass [kg].
+    pub payload_mass: f64,
+    /// External disturbance force at the UAV CoM, body axes [N].
+    #[serde(default)]
+    pub disturbance_force: [f64; 3],
+    /// External disturbance moment, body axes [N·m].
+    #[serde(default)]
+    pub disturbance_moment: [f64; 3],
+}
+
+/// Sensor outputs (SPEC §3.4), sampled at the end of each `advance`.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct SensorReadings {
+    /// Gyro: body rates [rad/s].
+    pub gyro: [f64; 3],
+    /// Accelerometer: specific force at the UAV CoM, body axes [m/s²].
+    pub accel: [f64; 3],
+    /// Measured propeller speeds and tilts.
+    pub actuators: Actuators,
+    /// Position, world ENU [m].
+    pub position: [f64; 3],
+    /// Velocity, world ENU [m/s] (ideal).
+    pub velocity: [f64; 3],
+    /// Attitude (φ, θ, ψ) [rad].
+    pub euler: [f64; 3],
+    /// Joint encoders [rad] (ideal).
+    pub q: [f64; 3],
+}
+
+/// Ground truth for evaluation (paper Fig. 8 right column).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Truth {
+    pub time: f64,
+    pub position: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+    /// (φ, θ, ψ) [rad].
+    pub euler: (f64, f64, f64),
+    /// Body rates [rad/s].
+    pub omega: Vector3<f64>,
+    /// Body angular acceleration [rad/s²].
+    pub omega_dot: Vector3<f64>,
+    /// True specific force at the UAV CoM, body axes [m/s²].
+    pub specific_force: Vector3<f64>,
+    pub q: Vector3<f64>,
+    pub qd: Vector3<f64>,
+    /// Joint torques of the servo [N·m].
+    pub joint_torque: Vector3<f64>,
+    /// Locked-system mass, CoM offset r_off (body) and inertia about the UAM CoM.
+    pub mass_properties: MassProperties,
+    /// True G (arm locked, accelerations at the UAV CoM, SPEC §3.3).
+    pub g: Matrix5,
+    /// True G⁻¹ (NaN-filled if singular).
+    pub g_inv: Matrix5,
+}
+
+/// Size of the flat RK4 state.
+const NX: usize = 24;
+type Flat = SVector<f64, NX>;
+
+fn pack(s: &PlantState) -> Flat {
+    let mut x = Flat::zeros();
+    x.fixed_rows_mut::<3>(0).copy_from(&s.position);
+    x.fixed_rows_mut::<4>(3).copy_from(&s.attitude.coords);
+    x.fixed_rows_mut::<3>(7).copy_from(&s.velocity);
+    x.fixed_rows_mut::<3>(10).copy_from(&s.omega);
+    x.fixed_rows_mut::<3>(13).copy_from(&s.q);
+    x.fixed_rows_mut::<3>(16).copy_from(&s.qd);
+    let a = s.actuators.to_array();
+    for (i, v) in a.iter().enumerate() {
+        x[19 + i] = *v;
+    }
+    x
+}
+
+fn unpack(x: &Flat, time: f64) -> PlantState {
+    let qc = x.fixed_rows::<4>(3);
+    PlantState {
+        time,
+        position: x.fixed_rows::<3>(0).into_owned(),
+        attitude: UnitQuaternion::new_normalize(Quaternion::new(qc[3], qc[0], qc[1], qc[2])),
+        velocity: x.fixed_rows::<3>(7).into_owned(),
+        omega: x.fixed_rows::<3>(10).into_owned(),
+        q: x.fixed_rows::<3>(13).into_owned(),
+        qd: x.fixed_rows::<3>(16).into_owned(),
+        actuators: Actuators::from_array([x[19], x[20], x[21], x[22], x[23]]),
+    }
+}
+
+/// One evaluation of the dynamics at a state.
+#[derive(Clone, Copy, Debug)]
+struct Eval {
+    acc: BaseAcceleration,
+    kin: Kinematics,
+    g_b: Vector3<f64>,
+}
+
+/// The vehicle + arm + payload plant.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "PlantSnapshot", into = "PlantSnapshot")]
+pub struct Plant {
+    params: PlantParams,
+    mixer: Mixer,
+    bodies: BodyModel,
+    state: PlantState,
+    inputs: PlantInputs,
+    rng: Rng,
+    sensors: SensorReadings,
+}
+
+/// The serialisable part of a [`Plant`]; the rest is derived from the parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantSnapshot {
+    pub params: PlantParams,
+    pub state: PlantState,
+    pub inputs: PlantInputs,
+    pub rng: Rng,
+    pub sensors: SensorReadings,
+}
+
+impl From<Plant> for PlantSnapshot {
+    fn from(p: Plant) -> Self {
+        PlantSnapshot { params: p.params, state: p.state, inputs: p.inputs, rng: p.rng, sensors: p.sensors }
+    }
+}
+
+impl TryFrom<PlantSnapshot> for Plant {
+    type Error = PlantError;
+    fn try_from(s: PlantSnapshot) -> Result<Self, PlantError> {
+        let mut p = Plant::new(s.params, s.state)?;
+        p.set_inputs(&s.inputs)?;
+        p.rng = s.rng;
+        p.sensors = s.sensors;
+        Ok(p)
+    }
+}
+
+fn finite_all(xs: &[f64]) -> bool {
+    xs.iter().all(|x| x.is_finite())
+}
+
+impl Plant {
+    /// A plant in `state` with commands equal to the current actuator state,
+    /// joint commands equal to the current pose and the payload as in the
+    /// parameters. Sensors are sampled once.
+    pub fn new(params: PlantParams, state: PlantState) -> Result<Self, PlantError> {
+        params.validate()?;
+        let s = pack(&state);
+        if !finite_all(s.as_slice()) || !state.time.is_finite() {
+            return Err(PlantError::NonFiniteInput("initial state"));
+        }
+        let mixer = Mixer::new(&params.vehicle);
+        let bodies = BodyModel::new(&params.vehicle, &params.arm, &params.payload);
+        let inputs = PlantInputs {
+            actuator_cmd: state.actuators,
+            q_cmd: [state.q.x, state.q.y, state.q.z],
+            payload_attached: params.arm.attached && params.payload.attached,
+            payload_mass: params.payload.mass,
+            disturbance_force: [0.0; 3],
+            disturbance_moment: [0.0; 3],
+        };
+        let mut p = Plant {
+            params,
+            mixer,
+            bodies,
+            state,
+            inputs,
+            rng: Rng::new(params.sensors.seed),
+            sensors: SensorReadings::default(),
+        };
+        p.sample_sensors();
+        Ok(p)
+    }
+
+    pub fn params(&self) -> &PlantParams {
+        &self.params
+    }
+
+    pub fn mixer(&self) -> &Mixer {
+        &self.mixer
+    }
+
+    pub fn state(&self) -> &PlantState {
+        &self.state
+    }
+
+    pub fn inputs(&self) -> &PlantInputs {
+        &self.inputs
+    }
+
+    pub fn sensors(&self) -> &SensorReadings {
+        &self.sensors
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Set the inputs. NaN/inf or a negative payload mass → error, nothing changed.
+    pub fn set_inputs(&mut self, inputs: &PlantInputs) -> Result<(), PlantError> {
+        if !inputs.actuator_cmd.is_finite() {
+            return Err(PlantError::NonFiniteInput("actuator_cmd"));
+        }
+        if !finite_all(&inputs.q_cmd) {
+            return Err(PlantError::NonFiniteInput("q_cmd"));
+        }
+        if !finite_all(&inputs.disturbance_force) || !finite_all(&inputs.disturbance_moment) {
+            return Err(PlantError::NonFiniteInput("disturbance"));
+        }
+        if !inputs.payload_mass.is_finite() {
+            return Err(PlantError::NonFiniteInput("payload_mass"));
+        }
+        if inputs.payload_mass < 0.0 {
+            return Err(PlantError::InputOutOfRange("payload_mass"));
+        }
+        let mut i = *inputs;
+        i.actuator_cmd = i.actuator_cmd.clamped(&self.params.vehicle);
+        for k in 0..3 {
+            i.q_cmd[k] = i.q_cmd[k].clamp(self.params.arm.q_min[k], self.params.arm.q_max[k]);
+        }
+        let held = self.params.arm.attached && i.payload_attached;
+        let m = if held { i.payload_mass } else { 0.0 };
+        self.bodies.set_payload(m, self.params.payload.sphere_inertia(m));
+        self.inputs = i;
+        Ok(())
+    }
+
+    /// Joint servo (module docs).
+    fn servo(&self, q: &Vector3<f64>, qd: &Vector3<f64>) -> Vector3<f64> {
+        let a = &self.params.arm;
+        let (wn, z) = (a.servo_bandwidth, a.servo_damping);
+        let mut qdd = Vector3::zeros();
+        for i in 0..3 {
+            let u = wn * wn * (self.inputs.q_cmd[i] - q[i]) - 2.0 * z * wn * qd[i];
+            qdd[i] = u.clamp(-a.joint_accel_max, a.joint_accel_max);
+        }
+        qdd
+    }
+
+    /// Dynamics at a state with the given actuator positions.
+    fn evaluate(&self, s: &PlantState, act: &Actuators, qdd: Vector3<f64>) -> Option<Eval> {
+        let r = s.attitude.to_rotation_matrix();
+        let g_b = r.inverse() * self.params.environment.gravity_world();
+        let kin = multibody::kinematics(&self.bodies, &s.q, &s.qd, &qdd);
+        let (f, m) = self.mixer.wrench(act);
+        let drag = r.inverse() * (s.velocity * -self.params.vehicle.linear_drag);
+        let f = f + drag + Vector3::from(self.inputs.disturbance_force);
+        let m = m + Vector3::from(self.inputs.disturbance_moment);
+        let acc = multibody::base_acceleration(&self.bodies, &kin, &s.omega, &g_b, &f, &m)?;
+        Some(Eval { acc, kin, g_b })
+    }
+
+    /// Time derivative of the flat state.
+    fn derivative(&self, x: &Flat) -> Option<Flat> {
+        let s = unpack(x, 0.0);
+        let qdd = self.servo(&s.q, &s.qd);
+        let e = self.evaluate(&s, &s.actuators, qdd)?;
+        let mut d = Flat::zeros();
+        d.fixed_rows_mut::<3>(0).copy_from(&s.velocity);
+        // q̇ = ½ q ⊗ (0, ω), on the raw (not renormalised) coordinates.
+        let qc = x.fixed_rows::<4>(3);
+        let quat = Quaternion::new(qc[3], qc[0], qc[1], qc[2]);
+        let qdot = quat * Quaternion::from_imag(s.omega) * 0.5;
+        d.fixed_rows_mut::<4>(3).copy_from(&qdot.coords);
+        let v_dot = s.attitude * e.acc.a_o;
+        d.fixed_rows_mut::<3>(7).copy_from(&v_dot);
+        d.fixed_rows_mut::<3>(10).copy_from(&e.acc.alpha);
+        d.fixed_rows_mut::<3>(13).copy_from(&s.qd);
+        d.fixed_rows_mut::<3>(16).copy_from(&qdd);
+        let ap = &self.params.actuators;
+        let cmd = &self.inputs.actuator_cmd;
+        let a = &s.actuators;
+        d[19] = (cmd.omega1 - a.omega1) / ap.motor_tau;
+        d[20] = (cmd.omega2 - a.omega2) / ap.motor_tau;
+        d[21] = (cmd.omega3 - a.omega3) / ap.motor_tau;
+        d[22] = ((cmd.alpha1 - a.alpha1) / ap.tilt_tau).clamp(-ap.tilt_rate_max, ap.tilt_rate_max);
+        d[23] = ((cmd.alpha3 - a.alpha3) / ap.tilt_tau).clamp(-ap.tilt_rate_max, ap.tilt_rate_max);
+        Some(d)
+    }
+
+    /// One RK4 step of length `h` (no sensor sampling).
+    fn rk4(&mut self, h: f64) -> Result<(), PlantError> {
+        let x = pack(&self.state);
+        let k1 = self.derivative(&x).ok_or(PlantError::Diverged)?;
+        let k2 = self.derivative(&(x + k1 * (0.5 * h))).ok_or(PlantError::Diverged)?;
+        let k3 = self.derivative(&(x + k2 * (0.5 * h))).ok_or(PlantError::Diverged)?;
+        let k4 = self.derivative(&(x + k3 * h)).ok_or(PlantError::Diverged)?;
+        let xn = x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        if !finite_all(xn.as_slice()) {
+            return Err(PlantError::Diverged);
+        }
+        self.state = unpack(&xn, self.state.time + h);
+        Ok(())
+    }
+
+    /// Advance by `dt` (module docs) and sample the sensors. On error the
+    /// state is rolled back to where it was.
+    pub fn advance(&mut self, dt: f64) -> Result<(), PlantError> {
+        if !dt.is_finite() || dt < 0.0 {
+            return Err(PlantError::InvalidInterval);
+        }
+        let saved = self.state;
+        let t_end = self.state.time + dt;
+        let h = self.params.environment.integration_step;
+        // Whole steps, tolerant to the rounding of dt/h.
+        let n = (dt / h + 1e-9).floor();
+        let rest = dt - n * h;
+        let mut result = Ok(());
+        for _ in 0..(n as u64) {
+            result = self.rk4(h);
+            if result.is_err() {
+                break;
+            }
+        }
+        if result.is_ok() && rest > 1e-9 * h {
+            result = self.rk4(rest);
+        }
+        if let Err(e) = result {
+            self.state = saved;
+            return Err(e);
+        }
+        self.state.time = t_end;
+        self.sample_sensors();
+        Ok(())
+    }
+
+    /// Dynamics at the current state (for sensors and truth).
+    fn current_eval(&self) -> Option<Eval> {
+        let qdd = self.servo(&self.state.q, &self.state.qd);
+        self.evaluate(&self.state, &self.state.actuators, qdd)
+    }
+
+    fn sample_sensors(&mut self) {
+        let s = self.state;
+        let sp = self.params.sensors;
+        let sf = self.current_eval().map(|e| e.acc.a_o - e.g_b).unwrap_or_else(|| Vector3::repeat(f64::NAN));
+        let (phi, theta, psi) = s.euler();
+        let mut r = SensorReadings {
+            gyro: [s.omega.x, s.omega.y, s.omega.z],
+            accel: [sf.x, sf.y, sf.z],
+            actuators: s.actuators,
+            position: [s.position.x, s.position.y, s.position.z],
+            velocity: [s.velocity.x, s.velocity.y, s.velocity.z],
+            euler: [phi, theta, psi],
+            q: [s.q.x, s.q.y, s.q.z],
+        };
+        if sp.noise_enabled {
+            let rng = &mut self.rng;
+            for g in r.gyro.iter_mut() {
+                *g += rng.noise(sp.gyro_sigma);
+            }
+            for a in r.accel.iter_mut() {
+                *a += rng.noise(sp.accel_sigma);
+            }
+            r.actuators.omega1 += rng.noise(sp.prop_speed_sigma);
+            r.actuators.omega2 += rng.noise(sp.prop_speed_sigma);
+            r.actuators.omega3 += rng.noise(sp.prop_speed_sigma);
+            r.actuators.alpha1 += rng.noise(sp.tilt_sigma);
+            r.actuators.alpha3 += rng.noise(sp.tilt_sigma);
+            for p in r.position.iter_mut() {
+                *p += rng.noise(sp.position_sigma);
+            }
+            for e in r.euler.iter_mut() {
+                *e += rng.noise(sp.attitude_sigma);
+            }
+        }
+        self.sensors = r;
+    }
+
+    /// Locked mass properties at the current pose.
+    pub fn mass_properties(&self) -> MassProperties {
+        let kin = multibody::kinematics(&self.bodies, &self.state.q, &self.state.qd, &Vector3::zeros());
+        multibody::composite(&self.bodies, &kin)
+    }
+
+    /// True G in the given form at the current pose.
+    pub fn g_true(&self, form: GForm) -> Matrix5 {
+        g_matrix(&self.mixer, &self.mass_properties(), form)
+    }
+
+    /// Ground truth at the current state.
+    pub fn truth(&self) -> Truth {
+        let s = &self.state;
+        let e = self.current_eval();
+        let nan = Vector3::repeat(f64::NAN);
+        let (omega_dot, sf, tau) = match &e {
+            Some(e) => (
+                e.acc.alpha,
+                e.acc.a_o - e.g_b,
+                multibody::joint_torques(&self.bodies, &e.kin, &s.omega, &e.acc, &e.g_b),
+            ),
+            None => (nan, nan, nan),
+        };
+        let mp = self.mass_properties();
+        let g = g_matrix(&self.mixer, &mp, GForm::AtUavCom);
+        let g_inv = g_inverse(&g).unwrap_or_else(|_| Matrix5::repeat(f64::NAN));
+        Truth {
+            time: s.time,
+            position: s.position,
+            velocity: s.velocity,
+            euler: s.euler(),
+            omega: s.omega,
+            omega_dot,
+            specific_force: sf,
+            q: s.q,
+            qd: s.qd,
+            joint_torque: tau,
+            mass_properties: mp,
+            g,
+            g_inv,
+        }
+    }
+
+    /// Instantaneous `(ω̇, specific force at the UAV CoM)` at the current state
+    /// if the actuators were at `act` (arm accelerations from the servo).
+    pub fn accelerations_with(&self, act: &Actuators) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        let qdd = self.servo(&self.state.q, &self.state.qd);
+        let e = self.evaluate(&self.state, act, qdd)?;
+        Some((e.acc.alpha, e.acc.a_o - e.g_b))
+    }
+
+    /// Total linear momentum and angular momentum about the world origin.
+    pub fn momentum(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let s = &self.state;
+        let qdd = self.servo(&s.q, &s.qd);
+        let kin = multibody::kinematics(&self.bodies, &s.q, &s.qd, &qdd);
+        let r: Matrix3<f64> = *s.attitude.to_rotation_matrix().matrix();
+        multibody::momentum(&self.bodies, &kin, &s.position, &r, &s.velocity, &s.omega)
+    }
+
+    /// U (eq. 8) of the actual actuator state.
+    pub fn control_vector(&self) -> Vector5 {
+        control_from_actuators(&self.state.actuators)
+    }
+}

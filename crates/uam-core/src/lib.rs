@@ -11,6 +11,7 @@ pub mod effectiveness;
 pub mod math;
 pub mod mixer;
 pub mod params;
+pub mod ports;
 pub mod scenario;
 
 pub use mixer::{Actuators, Matrix5, Matrix6x5, Vector5};

@@ -7,6 +7,8 @@
 //! on fixed-size nalgebra types: no heap, no globals, no clocks.
 #![cfg_attr(not(feature = "std"), no_std)]
 
+pub mod adaptive;
+pub mod controller;
 pub mod effectiveness;
 pub mod math;
 pub mod mixer;
@@ -14,4 +16,6 @@ pub mod params;
 pub mod ports;
 pub mod scenario;
 
+pub use adaptive::{AdaptiveLaw, EffectivenessLaw, KalmanParams, KfPreset, LawKind, SignClass};
+pub use controller::{Controller, ControllerOutput, ControllerParams, Health, Measurements, Reference};
 pub use mixer::{Actuators, Matrix5, Matrix6x5, Vector5};

@@ -6,3 +6,6 @@
 
 pub mod effectiveness;
 pub mod metrics;
+pub mod output;
+pub mod runner;
+pub mod plots;

@@ -3,7 +3,12 @@
 //! **Loss of control** (SPEC §5), checked after every controller step on the
 //! plant's truth: |φ| > 60°, |θ − θ_cmd| > 60°, |wrap(ψ − ψ_cmd)| > 60°,
 //! ‖p − p_ref‖ > 5 m, or any NaN in the truth. The run stops there and the
-//! time is reported.
+//! time is reported. One refinement: the step test *commands* a 90° yaw step,
+//! so right after a step in θ_cmd or ψ_cmd the error exceeds 60° by
+//! definition; the pitch and yaw criteria therefore count only once they have
+//! held continuously for [`ANGLE_PERSISTENCE`] (a healthy vehicle turns 90°
+//! in well under that), and the reported time is when the rule fires. Roll,
+//! position and NaN count at once.
 //!
 //! **Errors** are truth − reference over the whole run (until loss of control):
 //! position per ENU axis; attitude as (φ − φ_cmd, θ − θ_cmd, wrap(ψ − ψ_cmd)),
@@ -23,6 +28,9 @@ use uam_core::math::wrap_pi;
 /// Loss-of-control thresholds.
 pub const MAX_ANGLE_ERR: f64 = 60.0 * std::f64::consts::PI / 180.0;
 pub const MAX_POS_ERR: f64 = 5.0;
+
+/// How long a pitch or yaw error above the threshold must persist [s].
+pub const ANGLE_PERSISTENCE: f64 = 1.5;
 
 /// Why control was lost.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -52,6 +60,48 @@ pub fn loss_of_control(pos_err: [f64; 3], euler: [f64; 3], theta_cmd: f64, psi_c
         return Some(LossReason::Position);
     }
     None
+}
+
+/// The loss-of-control rule over time (module docs).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LossMonitor {
+    pitch_since: Option<f64>,
+    yaw_since: Option<f64>,
+}
+
+impl LossMonitor {
+    /// Check one sample at time `t`.
+    pub fn check(&mut self, t: f64, pos_err: [f64; 3], euler: [f64; 3], theta_cmd: f64, psi_cmd: f64) -> Option<LossReason> {
+        let reason = loss_of_control(pos_err, euler, theta_cmd, psi_cmd);
+        let persist = |since: &mut Option<f64>, on: bool| -> bool {
+            if !on {
+                *since = None;
+                return false;
+            }
+            let t0 = *since.get_or_insert(t);
+            t - t0 >= ANGLE_PERSISTENCE - 1e-9
+        };
+        let pitch = persist(&mut self.pitch_since, (euler[1] - theta_cmd).abs() > MAX_ANGLE_ERR);
+        let yaw = persist(&mut self.yaw_since, wrap_pi(euler[2] - psi_cmd).abs() > MAX_ANGLE_ERR);
+        match reason {
+            Some(LossReason::Pitch) | Some(LossReason::Yaw) | None => {
+                if pitch {
+                    Some(LossReason::Pitch)
+                } else if yaw {
+                    Some(LossReason::Yaw)
+                } else {
+                    // A pitch/yaw excess that has not persisted yet may hide a
+                    // position loss: check the rest on its own.
+                    if (pos_err.iter().map(|e| e * e).sum::<f64>()).sqrt() > MAX_POS_ERR {
+                        Some(LossReason::Position)
+                    } else {
+                        None
+                    }
+                }
+            }
+            other => other,
+        }
+    }
 }
 
 /// Running RMS / max of a 3-vector error.
@@ -149,6 +199,28 @@ mod tests {
         assert_eq!(loss_of_control([0.0; 3], [0.0, 0.0, d(100.0)], 0.0, d(30.0)), Some(LossReason::Yaw));
         assert_eq!(loss_of_control([3.0, 4.1, 0.0], [0.0; 3], 0.0, 0.0), Some(LossReason::Position));
         assert_eq!(loss_of_control([f64::NAN, 0.0, 0.0], [0.0; 3], 0.0, 0.0), Some(LossReason::NotFinite));
+    }
+
+    #[test]
+    fn commanded_steps_are_not_losses_but_persistent_errors_are() {
+        let d = |x: f64| x.to_radians();
+        let mut m = LossMonitor::default();
+        // A 90° yaw step, reached after 1 s: never a loss.
+        for k in 0..1000 {
+            let t = k as f64 * 0.002;
+            let psi = d(90.0) * (t / 1.0).min(1.0);
+            assert_eq!(m.check(t, [0.0; 3], [0.0, 0.0, psi], 0.0, d(90.0)), None, "t = {t}");
+        }
+        // Stuck 90° away: lost after the persistence time.
+        let mut m = LossMonitor::default();
+        let lost = (0..2000)
+            .map(|k| k as f64 * 0.002)
+            .find(|&t| m.check(t, [0.0; 3], [0.0, 0.0, 0.0], 0.0, d(90.0)).is_some())
+            .unwrap();
+        assert!((lost - ANGLE_PERSISTENCE).abs() < 0.003, "{lost}");
+        // Roll counts at once.
+        let mut m = LossMonitor::default();
+        assert_eq!(m.check(0.0, [0.0; 3], [d(70.0), 0.0, 0.0], 0.0, 0.0), Some(LossReason::Roll));
     }
 
     #[test]

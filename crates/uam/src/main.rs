@@ -1,0 +1,162 @@
+//! `uam`: run the paper's scenarios, write CSV/JSON/plots, analyse G⁻¹.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use uam::metrics::Summary;
+use uam::output::{markdown_table, write_csv_file, write_summary};
+use uam::runner::{run, Config, KfChoice, RunResult, RunSpec};
+use uam_core::scenario::ScenarioKind;
+
+#[derive(Parser)]
+#[command(name = "uam", version, about = "Adaptive INDI for the Navig8-UAM: scenarios, results, FMUs")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ScenarioArg {
+    Step,
+    Helix,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ConfigArg {
+    UavFixed,
+    UamFixed,
+    UamAdaptive,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum KfArg {
+    /// Normalised U, 10 Hz updates (our default, SPEC §4.3).
+    Default,
+    /// The paper's raw values.
+    Paper,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one scenario and write `DIR/<scenario>_<config>.csv` and `DIR/summary.json`.
+    Run {
+        scenario: ScenarioArg,
+        #[arg(long, value_enum)]
+        config: ConfigArg,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Adaptation start [s] (default: 2 s step test, 0 s helix).
+        #[arg(long)]
+        adaptation_start: Option<f64>,
+        #[arg(long, value_enum, default_value_t = KfArg::Default)]
+        kf: KfArg,
+        /// Switch sensor noise off.
+        #[arg(long)]
+        no_noise: bool,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Run the paper's 2 × 3 runs: CSVs, summary.json, a Markdown table.
+    Paper {
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Check the paper's Table 1/2 structure of G⁻¹ in our model.
+    Effectiveness,
+}
+
+fn write_run(out: &Path, r: &RunResult) -> Result<(), String> {
+    let name = format!("{}_{}.csv", r.spec.scenario.name(), r.spec.config.name());
+    write_csv_file(&out.join(&name), &r.records).map_err(|e| format!("writing {name}: {e}"))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match real_main(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn real_main(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Run { scenario, config, seed, adaptation_start, kf, no_noise, out } => {
+            let mut spec = RunSpec::new(scenario_kind(scenario), config_of(config));
+            spec.seed = seed;
+            spec.adaptation_start = adaptation_start;
+            spec.kf = match kf {
+                KfArg::Default => KfChoice::Default,
+                KfArg::Paper => KfChoice::Paper,
+            };
+            spec.noise = !no_noise;
+            if let Some(s) = adaptation_start {
+                if !s.is_finite() || s < 0.0 {
+                    return Err("--adaptation-start must be a finite number >= 0".into());
+                }
+            }
+            std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
+            let r = run(&spec).map_err(|e| e.to_string())?;
+            write_run(&out, &r)?;
+            let summary = Summary { runs: vec![r.summary] };
+            write_summary(&out.join("summary.json"), &summary).map_err(|e| e.to_string())?;
+            print!("{}", markdown_table(&summary));
+            Ok(())
+        }
+        Command::Paper { seed, out } => {
+            std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
+            let mut specs = Vec::new();
+            for sc in [ScenarioKind::Step, ScenarioKind::Helix] {
+                for c in Config::ALL {
+                    let mut s = RunSpec::new(sc, c);
+                    s.seed = seed;
+                    specs.push(s);
+                }
+            }
+            let results = run_parallel(&specs)?;
+            for r in &results {
+                write_run(&out, r)?;
+            }
+            let summary = Summary { runs: results.iter().map(|r| r.summary.clone()).collect() };
+            write_summary(&out.join("summary.json"), &summary).map_err(|e| e.to_string())?;
+            uam::plots::draw_all(&results, &out).map_err(|e| format!("plotting: {e}"))?;
+            print!("{}", markdown_table(&summary));
+            Ok(())
+        }
+        Command::Effectiveness => {
+            let r = uam::effectiveness::analyse(&uam_core::params::PlantParams::default());
+            print!("{}", r.to_markdown());
+            Ok(())
+        }
+    }
+}
+
+/// Runs are independent and deterministic: run them on all cores.
+fn run_parallel(specs: &[RunSpec]) -> Result<Vec<RunResult>, String> {
+    std::thread::scope(|s| {
+        let handles: Vec<_> = specs.iter().map(|spec| s.spawn(move || run(spec))).collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().map_err(|_| "a run panicked".to_string())?.map_err(|e| e.to_string()))
+            .collect()
+    })
+}
+
+fn scenario_kind(s: ScenarioArg) -> ScenarioKind {
+    match s {
+        ScenarioArg::Step => ScenarioKind::Step,
+        ScenarioArg::Helix => ScenarioKind::Helix,
+    }
+}
+
+fn config_of(c: ConfigArg) -> Config {
+    match c {
+        ConfigArg::UavFixed => Config::UavFixed,
+        ConfigArg::UamFixed => Config::UamFixed,
+        ConfigArg::UamAdaptive => Config::UamAdaptive,
+    }
+}

@@ -1,0 +1,356 @@
+//! The closed loop, natively: scenario → controller → plant, one controller
+//! step at a time (SPEC §5).
+//!
+//! Loop order at every controller sample `t_k = k·T` (the same order the FMU
+//! co-simulation uses, so both are bit-identical):
+//! 1. the scenario gives the reference and the arm/payload commands at `t_k`;
+//! 2. the controller reads the plant's sensor outputs at `t_k` and computes
+//!    the actuator commands;
+//! 3. a [`Record`] of everything at `t_k` is kept (one CSV row), and the
+//!    loss-of-control rule is checked on the truth at `t_k`;
+//! 4. the plant takes the commands and advances to `t_{k+1}`.
+
+use crate::metrics::{adapt_settle_time, ErrorStats, LossMonitor, LossReason, RunSummary};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use uam_core::adaptive::{KalmanParams, KfPreset, LawKind};
+use uam_core::controller::{Controller, ControllerOutput, ControllerParams, Measurements, Reference};
+use uam_core::math::wrap_pi;
+use uam_core::mixer::Matrix5;
+use uam_core::params::PlantParams;
+use uam_core::scenario::{Scenario, ScenarioKind, ScenarioSample};
+use uam_plant::{Plant, PlantError, PlantInputs, SensorReadings};
+
+/// The three configurations compared in the paper.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Config {
+    /// UAV without arm, fixed G_ini⁻¹.
+    UavFixed,
+    /// UAM, fixed G_ini⁻¹ (traditional INDI).
+    UamFixed,
+    /// UAM, adaptive Ĝ⁻¹.
+    UamAdaptive,
+}
+
+impl Config {
+    pub const ALL: [Config; 3] = [Config::UavFixed, Config::UamFixed, Config::UamAdaptive];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            Config::UavFixed => "uav-fixed",
+            Config::UamFixed => "uam-fixed",
+            Config::UamAdaptive => "uam-adaptive",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Config> {
+        Config::ALL.into_iter().find(|c| c.name() == s)
+    }
+
+    pub fn has_arm(&self) -> bool {
+        !matches!(self, Config::UavFixed)
+    }
+}
+
+/// Which KF tuning the adaptive law uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum KfChoice {
+    /// Our defaults (normalised U, 10 Hz updates; SPEC §4.3 "what worked").
+    Default,
+    /// The paper's raw values.
+    Paper,
+}
+
+impl KfChoice {
+    pub fn name(&self) -> &'static str {
+        match self {
+            KfChoice::Default => "default",
+            KfChoice::Paper => "paper",
+        }
+    }
+}
+
+/// Everything that defines one run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunSpec {
+    pub scenario: ScenarioKind,
+    pub config: Config,
+    /// Noise seed.
+    pub seed: u64,
+    /// Adaptation start [s]; `None` = the paper's (2 s step test, 0 s helix).
+    pub adaptation_start: Option<f64>,
+    pub kf: KfChoice,
+    /// Sensor noise on (paper §5) or off.
+    pub noise: bool,
+}
+
+impl RunSpec {
+    pub fn new(scenario: ScenarioKind, config: Config) -> Self {
+        RunSpec { scenario, config, seed: 1, adaptation_start: None, kf: KfChoice::Default, noise: true }
+    }
+
+    /// The adaptation start actually used.
+    pub fn adaptation_start_s(&self) -> f64 {
+        self.adaptation_start.unwrap_or(match self.scenario {
+            ScenarioKind::Step => 2.0,
+            ScenarioKind::Helix => 0.0,
+        })
+    }
+
+    /// The scenario (timing as in SPEC §5).
+    pub fn scenario(&self) -> Scenario {
+        let mut s = Scenario::of_kind(self.scenario);
+        if !self.config.has_arm() {
+            s.payload_mass = 0.0;
+        }
+        s
+    }
+
+    /// Plant parameters for this configuration.
+    pub fn plant_params(&self) -> PlantParams {
+        let mut p = if self.config.has_arm() { PlantParams::default() } else { PlantParams::uav_only() };
+        p.sensors.noise_enabled = self.noise;
+        p.sensors.seed = self.seed;
+        p
+    }
+
+    /// Controller parameters for this configuration: the same gains for all
+    /// three (tuned on `uav-fixed`), only the law differs.
+    pub fn controller_params(&self) -> ControllerParams {
+        let mut c = ControllerParams::default();
+        match self.config {
+            Config::UavFixed | Config::UamFixed => c.adaptation.law = LawKind::Fixed,
+            Config::UamAdaptive => {
+                c.adaptation.law = LawKind::Kalman;
+                c.adaptation.start_time = self.adaptation_start_s();
+                if self.kf == KfChoice::Paper {
+                    c.adaptation.kalman = KalmanParams::preset(KfPreset::Paper);
+                }
+            }
+        }
+        c
+    }
+
+    /// A short label: `helix/uam-adaptive`.
+    pub fn label(&self) -> String {
+        format!("{}/{}", self.scenario.name(), self.config.name())
+    }
+}
+
+/// Truth kept per row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TruthRow {
+    pub position: [f64; 3],
+    pub euler: [f64; 3],
+    pub omega: [f64; 3],
+    /// `[Ṗ, Q̇, Ṙ, a^P_x, a^P_y, a^P_z]` at the UAV CoM.
+    pub acc: [f64; 6],
+    pub q: [f64; 3],
+    pub r_off: [f64; 3],
+    pub mass: f64,
+    pub g_inv: Matrix5,
+}
+
+impl TruthRow {
+    pub fn of(plant: &Plant) -> Self {
+        let t = plant.truth();
+        let v = |x: Vector3<f64>| [x.x, x.y, x.z];
+        TruthRow {
+            position: v(t.position),
+            euler: [t.euler.0, t.euler.1, t.euler.2],
+            omega: v(t.omega),
+            acc: [
+                t.omega_dot.x,
+                t.omega_dot.y,
+                t.omega_dot.z,
+                t.specific_force.x,
+                t.specific_force.y,
+                t.specific_force.z,
+            ],
+            q: v(t.q),
+            r_off: v(t.mass_properties.r_off),
+            mass: t.mass_properties.mass,
+            g_inv: t.g_inv,
+        }
+    }
+}
+
+/// One controller step: one CSV row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Record {
+    pub time: f64,
+    pub reference: ScenarioSample,
+    pub sensors: SensorReadings,
+    pub truth: TruthRow,
+    pub ctrl: ControllerOutput,
+}
+
+/// A finished run.
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    pub spec: RunSpec,
+    pub records: Vec<Record>,
+    pub summary: RunSummary,
+}
+
+/// Errors that stop a run before it starts or in the middle (not loss of control).
+#[derive(Debug)]
+pub enum RunError {
+    Plant(PlantError),
+    Controller(uam_core::params::ParamError),
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Plant(e) => write!(f, "plant: {e}"),
+            RunError::Controller(e) => write!(f, "controller: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for RunError {}
+
+/// Controller inputs from the scenario sample.
+pub fn reference_of(s: &ScenarioSample) -> Reference {
+    Reference { p_enu: s.p_enu, theta: s.theta, psi: s.psi, v_enu_ff: s.v_enu, a_enu_ff: s.a_enu }
+}
+
+/// Controller measurements from the plant's sensors.
+pub fn measurements_of(s: &SensorReadings) -> Measurements {
+    Measurements {
+        position_enu: s.position,
+        velocity_enu: s.velocity,
+        euler: s.euler,
+        gyro: s.gyro,
+        accel: s.accel,
+        actuators: s.actuators,
+    }
+}
+
+/// The plant, hovering in trim at the scenario's start with the arm in its
+/// initial pose.
+pub fn initial_plant(spec: &RunSpec) -> Result<Plant, RunError> {
+    let sc = spec.scenario();
+    let s0 = sc.sample(0.0);
+    let (mut plant, _) = Plant::new_trimmed(
+        spec.plant_params(),
+        Vector3::from(sc.start),
+        Vector3::from(s0.q_cmd),
+        s0.theta,
+        s0.psi,
+    )
+    .map_err(RunError::Plant)?;
+    let mut inputs = *plant.inputs();
+    inputs.payload_attached = s0.payload_attached;
+    inputs.payload_mass = s0.payload_mass;
+    plant.set_inputs(&inputs).map_err(RunError::Plant)?;
+    Ok(plant)
+}
+
+/// Run one scenario natively.
+pub fn run(spec: &RunSpec) -> Result<RunResult, RunError> {
+    let sc = spec.scenario();
+    let cparams = spec.controller_params();
+    let mut ctrl = Controller::new(cparams).map_err(RunError::Controller)?;
+    let mut plant = initial_plant(spec)?;
+    let dt = cparams.sample_period;
+    let n = (sc.t_end / dt).round() as usize;
+    let mut records = Vec::with_capacity(n + 1);
+    let mut lost = None;
+    let mut monitor = LossMonitor::default();
+    for k in 0..=n {
+        let t = k as f64 * dt;
+        let s = sc.sample(t);
+        let out = ctrl.step(&reference_of(&s), &measurements_of(plant.sensors()));
+        let rec = Record { time: t, reference: s, sensors: *plant.sensors(), truth: TruthRow::of(&plant), ctrl: out };
+        records.push(rec);
+        if let Some(reason) = check_loss(&mut monitor, &rec) {
+            lost = Some((t, reason));
+            break;
+        }
+        if k == n {
+            break;
+        }
+        let inputs = PlantInputs {
+            actuator_cmd: out.actuator_cmd,
+            q_cmd: s.q_cmd,
+            payload_attached: s.payload_attached,
+            payload_mass: s.payload_mass,
+            ..*plant.inputs()
+        };
+        plant.set_inputs(&inputs).map_err(RunError::Plant)?;
+        if let Err(e) = plant.advance(dt) {
+            // A diverged plant is a loss of control, not a tool failure.
+            if e == PlantError::Diverged {
+                lost = Some((t, LossReason::NotFinite));
+                break;
+            }
+            return Err(RunError::Plant(e));
+        }
+    }
+    let summary = summarise(spec, &records, lost);
+    Ok(RunResult { spec: *spec, records, summary })
+}
+
+/// Loss-of-control rule on one row.
+pub fn check_loss(m: &mut LossMonitor, r: &Record) -> Option<LossReason> {
+    m.check(r.time, position_error(r), r.truth.euler, r.reference.theta, r.reference.psi)
+}
+
+/// truth − reference position [m].
+pub fn position_error(r: &Record) -> [f64; 3] {
+    [
+        r.truth.position[0] - r.reference.p_enu[0],
+        r.truth.position[1] - r.reference.p_enu[1],
+        r.truth.position[2] - r.reference.p_enu[2],
+    ]
+}
+
+/// Attitude error (φ − φ_cmd, θ − θ_cmd, wrap(ψ − ψ_cmd)) [rad].
+pub fn attitude_error(r: &Record) -> [f64; 3] {
+    [
+        r.truth.euler[0] - r.ctrl.phi_cmd,
+        r.truth.euler[1] - r.reference.theta,
+        wrap_pi(r.truth.euler[2] - r.reference.psi),
+    ]
+}
+
+/// The summary of a run (metrics module docs).
+pub fn summarise(spec: &RunSpec, records: &[Record], lost: Option<(f64, LossReason)>) -> RunSummary {
+    let mut pos = ErrorStats::default();
+    let mut att = ErrorStats::default();
+    let mut dev22 = None;
+    for r in records {
+        let e = position_error(r);
+        pos.add(e);
+        let a = attitude_error(r);
+        att.add([a[0].to_degrees(), a[1].to_degrees(), a[2].to_degrees()]);
+        if dev22.is_none() && r.time >= 22.0 - 1e-9 {
+            dev22 = Some([e[0].abs(), e[1].abs(), e[2].abs()]);
+        }
+    }
+    let adaptive = spec.config == Config::UamAdaptive;
+    let settle = if adaptive {
+        let k: Vec<(f64, [f64; 16])> = records.iter().map(|r| (r.time, r.ctrl.k_hat)).collect();
+        adapt_settle_time(&k, spec.adaptation_start_s(), 0.5, 0.05)
+    } else {
+        None
+    };
+    RunSummary {
+        scenario: spec.scenario.name().to_string(),
+        config: spec.config.name().to_string(),
+        t_end_s: records.last().map(|r| r.time).unwrap_or(0.0),
+        lost_control_at_s: lost.map(|l| l.0),
+        pos_err_rms_m: pos.rms(),
+        pos_err_max_m: pos.max(),
+        att_err_rms_deg: att.rms(),
+        att_err_max_deg: att.max(),
+        pos_dev_at_22s_m: dev22,
+        adapt_settle_s: settle,
+        seed: spec.seed,
+        adaptation_start_s: adaptive.then(|| spec.adaptation_start_s()),
+        kf: adaptive.then(|| spec.kf.name().to_string()),
+        lost_control_reason: lost.map(|l| l.1),
+    }
+}

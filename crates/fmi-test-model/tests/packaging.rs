@@ -1,0 +1,150 @@
+//! modelDescription.xml and the .fmu archive of the test model.
+
+use std::collections::HashMap;
+use std::io::Read;
+use std::path::PathBuf;
+use std::str::FromStr;
+
+use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
+use fmi_test_model::{Oscillator, VARIABLES};
+use uam_fmi::package::{documentation_html, locate_cdylib, write_fmu};
+use uam_fmi::xml::{model_description, model_structure};
+use uam_fmi::Fmi2Model;
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("uam-fmi-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn the_model_description_loads_in_the_strict_fmi_crate_parser() {
+    let xml = model_description::<Oscillator>();
+    let md = Fmi2ModelDescription::from_str(&xml).unwrap_or_else(|e| panic!("{e}\n{xml}"));
+    assert_eq!(md.fmi_version, "2.0");
+    assert_eq!(md.model_name, Oscillator::MODEL_NAME);
+    assert_eq!(md.guid, Oscillator::GUID);
+    assert_eq!(md.number_of_event_indicators, Some(0));
+    let cs = md.co_simulation.as_ref().expect("<CoSimulation>");
+    assert_eq!(cs.model_identifier, "fmi_test_model");
+    assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
+    assert_eq!(cs.can_serialize_fmu_state, Some(true));
+    assert_eq!(cs.can_not_use_memory_management_functions, Some(true));
+    assert_eq!(cs.provides_directional_derivative, Some(false));
+    assert!(md.model_exchange.is_none());
+
+    // Every variable, once, with its value reference, causality and variability.
+    let vars = &md.model_variables.variables;
+    assert_eq!(vars.len(), VARIABLES.len());
+    for (parsed, declared) in vars.iter().zip(VARIABLES.iter()) {
+        assert_eq!(parsed.name, declared.name);
+        assert_eq!(parsed.value_reference, declared.value_reference);
+        assert_eq!(parsed.causality.to_string(), declared.causality.as_str());
+        assert_eq!(
+            parsed.variability.map(|v| v.to_string()).as_deref(),
+            Some(declared.variability.as_str())
+        );
+    }
+    let by_name: HashMap<&str, _> = vars.iter().map(|v| (v.name.as_str(), v)).collect();
+    // Start only where allowed: none on calculated outputs, present on inputs and parameters.
+    let start = |name: &str| match &by_name[name].elem {
+        ScalarVariableElement::Real(r) => r.start,
+        _ => None,
+    };
+    assert_eq!(start("x"), None);
+    assert_eq!(start("omega0"), None);
+    assert_eq!(start("F"), Some(0.0));
+    assert_eq!(start("k"), Some(10.0));
+    assert_eq!(by_name["F"].causality, Causality::Input);
+    assert_eq!(by_name["k"].variability, Some(Variability::Tunable));
+    assert!(by_name["F"].initial.is_none(), "inputs have no initial attribute");
+
+    // ModelStructure: all outputs; initial unknowns = calculated outputs + calculated parameter.
+    let (outputs, initial) = model_structure::<Oscillator>();
+    assert_eq!(outputs, vec![1, 2, 3, 4, 5]);
+    assert_eq!(initial, vec![1, 2, 3, 4, 5, 17]);
+    let outs: Vec<u32> = md.model_structure.outputs.unknowns.iter().map(|u| u.index).collect();
+    assert_eq!(outs, vec![1, 2, 3, 4, 5]);
+    let inis: Vec<u32> = md
+        .model_structure
+        .initial_unknowns
+        .unknowns
+        .iter()
+        .map(|u| u.index)
+        .collect();
+    assert_eq!(inis, vec![1, 2, 3, 4, 5, 17]);
+
+    // Units and categories.
+    let units = md.unit_definitions.as_ref().expect("<UnitDefinitions>");
+    assert_eq!(units.units.len(), Oscillator::units().len());
+    let newton = units.units.iter().find(|u| u.name == "N").unwrap();
+    let base = newton.base_unit.as_ref().unwrap();
+    assert_eq!((base.kg, base.m, base.s), (Some(1), Some(1), Some(-2)));
+    let categories: Vec<&str> = md
+        .log_categories
+        .as_ref()
+        .unwrap()
+        .categories
+        .iter()
+        .map(|c| c.name.as_str())
+        .collect();
+    assert!(categories.contains(&"logStatusError") && categories.contains(&"logOscillator"));
+    assert_eq!(md.default_experiment.as_ref().and_then(|e| e.step_size), Some(0.01));
+
+    // Attributes the importer is known to reject never appear.
+    assert!(!xml.contains("canHandleMultipleSetPerTimeInstant"));
+    assert!(!xml.contains("<Annotations"));
+    assert!(!xml.contains("declaredType"));
+}
+
+#[test]
+fn the_fmu_archive_has_the_standard_layout() {
+    let dir = temp_dir("package");
+    let out = dir.join("FmiTestModel.fmu");
+    let lib = locate_cdylib("fmi_test_model").unwrap();
+    write_fmu::<Oscillator>(&out, &lib, &[("notes/readme.txt", b"hello")]).unwrap();
+
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
+    let mut read = |name: &str| {
+        let mut bytes = Vec::new();
+        zip.by_name(name)
+            .unwrap_or_else(|e| panic!("{name}: {e}"))
+            .read_to_end(&mut bytes)
+            .unwrap();
+        bytes
+    };
+    assert_eq!(
+        read("modelDescription.xml"),
+        model_description::<Oscillator>().into_bytes()
+    );
+    assert_eq!(read("binaries/linux64/fmi_test_model.so"), std::fs::read(&lib).unwrap());
+    assert_eq!(read("documentation/notes/readme.txt"), b"hello");
+    let html = String::from_utf8(read("documentation/index.html")).unwrap();
+    assert_eq!(html, documentation_html::<Oscillator>());
+    for v in VARIABLES.iter() {
+        assert!(html.contains(&format!("<code>{}</code>", v.name)), "{}", v.name);
+        let escaped = v
+            .description
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;");
+        assert!(html.contains(&escaped), "{}", v.description);
+    }
+    assert!(html.contains("<td>N/m</td>") && html.contains("<td>1000.0</td>"));
+
+    // Reproducible: the same inputs give the same bytes.
+    let again = dir.join("again.fmu");
+    write_fmu::<Oscillator>(&again, &lib, &[("notes/readme.txt", b"hello")]).unwrap();
+    assert_eq!(std::fs::read(&out).unwrap(), std::fs::read(&again).unwrap());
+
+    // Bad documentation paths are refused and leave nothing behind.
+    for bad in ["../escape.txt", "/abs.txt", "a\\b.txt", "index.html", ""] {
+        let target = dir.join("bad.fmu");
+        assert!(
+            write_fmu::<Oscillator>(&target, &lib, &[(bad, b"x")]).is_err(),
+            "{bad:?}"
+        );
+        assert!(!target.exists());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

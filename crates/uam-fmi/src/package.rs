@@ -1,0 +1,228 @@
+//! Packaging an FMU (FMI 2.0.4 section 2.3, "FMU Distribution").
+//!
+//! [`write_fmu`] writes the zip archive (deflate, pure Rust) with
+//!
+//! ```text
+//! modelDescription.xml
+//! binaries/linux64/<MODEL_IDENTIFIER>.so
+//! documentation/index.html      generated from the variable table
+//! documentation/<extra files>
+//! ```
+//!
+//! `sources/` is omitted (binary-only FMU). Entries carry a fixed timestamp (1980-01-01), so
+//! the same inputs give the same archive.
+
+use std::fmt::Write as _;
+use std::fs::{self, File};
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+
+use quick_xml::escape::escape;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipWriter};
+
+use crate::variables::{table_problems, VarType};
+use crate::xml::{model_description, real, GENERATION_TOOL};
+use crate::Fmi2Model;
+
+/// The platform directory of the binary (section 2.3: `linux64` for 64-bit Linux).
+pub const PLATFORM: &str = "linux64";
+
+fn invalid(message: String) -> io::Error {
+    io::Error::new(io::ErrorKind::InvalidInput, message)
+}
+
+/// Writes the FMU of `M` to `out`.
+///
+/// `shared_lib` is the cdylib that expands [`crate::export_fmi2!`] for `M` (it is stored as
+/// `binaries/linux64/<MODEL_IDENTIFIER>.so`). `documentation` holds extra files for
+/// `documentation/`, as `(relative path, bytes)`; `index.html` is generated and may not be
+/// given. The archive is written to a temporary file next to `out` and renamed, so `out` is
+/// never left half-written.
+///
+/// Fails with `InvalidInput` if [`table_problems`] finds anything wrong with `M`, or a
+/// documentation path is not a plain relative path.
+pub fn write_fmu<M: Fmi2Model>(out: &Path, shared_lib: &Path, documentation: &[(&str, &[u8])]) -> io::Result<()> {
+    let problems = table_problems::<M>();
+    if !problems.is_empty() {
+        return Err(invalid(format!(
+            "{} cannot be packaged:\n  - {}",
+            M::MODEL_NAME,
+            problems.join("\n  - ")
+        )));
+    }
+    for (name, _) in documentation {
+        let plain = !name.is_empty()
+            && !name.starts_with('/')
+            && !name.contains('\\')
+            && name
+                .split('/')
+                .all(|part| !part.is_empty() && part != "." && part != "..");
+        if !plain {
+            return Err(invalid(format!(
+                "documentation path {name:?} must be a plain relative path"
+            )));
+        }
+        if *name == "index.html" {
+            return Err(invalid(
+                "documentation/index.html is generated from the variable table".into(),
+            ));
+        }
+    }
+    let binary =
+        fs::read(shared_lib).map_err(|e| io::Error::new(e.kind(), format!("reading {}: {e}", shared_lib.display())))?;
+
+    let tmp = out.with_extension("fmu.partial");
+    let result = (|| {
+        let mut zip = ZipWriter::new(File::create(&tmp)?);
+        let file = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .unix_permissions(0o644);
+        let exe = file.unix_permissions(0o755);
+        let dir = SimpleFileOptions::default().unix_permissions(0o755);
+
+        zip.start_file("modelDescription.xml", file)?;
+        zip.write_all(model_description::<M>().as_bytes())?;
+
+        zip.add_directory("binaries/", dir)?;
+        zip.add_directory(format!("binaries/{PLATFORM}/"), dir)?;
+        zip.start_file(format!("binaries/{PLATFORM}/{}.so", M::MODEL_IDENTIFIER), exe)?;
+        zip.write_all(&binary)?;
+
+        zip.add_directory("documentation/", dir)?;
+        zip.start_file("documentation/index.html", file)?;
+        zip.write_all(documentation_html::<M>().as_bytes())?;
+        for (name, bytes) in documentation {
+            zip.start_file(format!("documentation/{name}"), file)?;
+            zip.write_all(bytes)?;
+        }
+        zip.finish()?.sync_all()
+    })();
+    match result {
+        Ok(()) => fs::rename(&tmp, out),
+        Err(e) => {
+            let _ = fs::remove_file(&tmp);
+            Err(io::Error::other(format!("writing {}: {e}", out.display())))
+        }
+    }
+}
+
+/// `documentation/index.html`: the model's description and a table of every variable (name,
+/// value reference, causality, variability, initial, type, unit, start, min, max,
+/// description), generated from the same table as modelDescription.xml.
+pub fn documentation_html<M: Fmi2Model>() -> String {
+    let e = |s: &str| escape(s).into_owned();
+    let mut h = String::new();
+    let title = e(M::MODEL_NAME);
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n\
+         <style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}\
+         th,td{{border:1px solid #999;padding:.25em .5em;text-align:left}}th{{background:#eee}}</style>\n\
+         </head>\n<body>\n<h1>{title}</h1>\n<p>{}</p>\n<p>FMI 2.0 Co-Simulation, model identifier \
+         <code>{}</code>, GUID <code>{}</code>, generated by {}.</p>\n",
+        e(M::DESCRIPTION),
+        e(M::MODEL_IDENTIFIER),
+        e(M::GUID),
+        e(GENERATION_TOOL),
+    );
+    if let Some(step) = M::DEFAULT_STEP_SIZE {
+        let _ = writeln!(h, "<p>Default communication step size: {} s.</p>", real(step));
+    }
+    h.push_str(
+        "<h2>Variables</h2>\n<table>\n<tr><th>Name</th><th>Value reference</th><th>Causality</th>\
+         <th>Variability</th><th>Initial</th><th>Type</th><th>Unit</th><th>Start</th><th>Min</th>\
+         <th>Max</th><th>Description</th></tr>\n",
+    );
+    let opt = |x: Option<String>| x.unwrap_or_default();
+    for v in M::variables() {
+        let (unit, start, min, max) = match &v.ty {
+            VarType::Real(r) => (r.unit.map(e), r.start.map(real), r.min.map(real), r.max.map(real)),
+            VarType::Integer(i) => (
+                None,
+                i.start.map(|s| s.to_string()),
+                i.min.map(|m| m.to_string()),
+                i.max.map(|m| m.to_string()),
+            ),
+            VarType::Boolean(b) => (None, b.start.map(|s| s.to_string()), None, None),
+            VarType::String(s) => (None, s.start.map(|s| format!("\"{}\"", e(s))), None, None),
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            e(v.name),
+            v.value_reference,
+            v.causality.as_str(),
+            v.variability.as_str(),
+            v.effective_initial().map_or("", |i| i.as_str()),
+            v.ty.name(),
+            opt(unit),
+            opt(start),
+            opt(min),
+            opt(max),
+            e(v.description),
+        );
+    }
+    h.push_str("</table>\n");
+    if !M::units().is_empty() {
+        h.push_str("<h2>Units</h2>\n<table>\n<tr><th>Unit</th><th>SI base</th></tr>\n");
+        for u in M::units() {
+            let b = &u.base;
+            let mut base: Vec<String> = [
+                ("kg", b.kg),
+                ("m", b.m),
+                ("s", b.s),
+                ("A", b.a),
+                ("K", b.k),
+                ("mol", b.mol),
+                ("cd", b.cd),
+                ("rad", b.rad),
+            ]
+            .iter()
+            .filter(|(_, x)| *x != 0)
+            .map(|(n, x)| {
+                if *x == 1 {
+                    (*n).to_owned()
+                } else {
+                    format!("{n}<sup>{x}</sup>")
+                }
+            })
+            .collect();
+            if b.factor != 1.0 {
+                base.insert(0, real(b.factor));
+            }
+            if base.is_empty() {
+                base.push("1".to_owned());
+            }
+            let _ = writeln!(h, "<tr><td>{}</td><td>{}</td></tr>", e(u.name), base.join("·"));
+        }
+        h.push_str("</table>\n");
+    }
+    h.push_str("</body>\n</html>\n");
+    h
+}
+
+/// Finds the cdylib `lib<name>.so` that cargo built next to the running executable: a test
+/// binary lives in `target/<profile>/deps/`, an example in `target/<profile>/examples/`, and
+/// the library in `target/<profile>/deps/` (always rebuilt) and `target/<profile>/` (the
+/// "uplifted" copy, refreshed only by `cargo build`). `deps/` is therefore searched first.
+pub fn locate_cdylib(name: &str) -> io::Result<PathBuf> {
+    let file = format!("lib{name}.so");
+    let exe = std::env::current_exe()?;
+    let mut candidates = Vec::new();
+    for dir in exe.ancestors().skip(1).take(3) {
+        if dir.file_name().is_some_and(|d| d == "deps") {
+            candidates.push(dir.join(&file));
+        } else {
+            candidates.push(dir.join("deps").join(&file));
+            candidates.push(dir.join(&file));
+        }
+    }
+    candidates.iter().find(|p| p.is_file()).cloned().ok_or_else(|| {
+        io::Error::new(
+            io::ErrorKind::NotFound,
+            format!("{file} not found near {} (build the cdylib first)", exe.display()),
+        )
+    })
+}

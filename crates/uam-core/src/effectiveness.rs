@@ -30,7 +30,11 @@ pub struct MassProperties {
 impl MassProperties {
     /// The UAV alone (what G_ini is built from).
     pub fn uav(v: &VehicleParams) -> Self {
-        MassProperties { mass: v.mass, r_off: Vector3::zeros(), inertia: v.inertia.matrix() }
+        MassProperties {
+            mass: v.mass,
+            r_off: Vector3::zeros(),
+            inertia: v.inertia.matrix(),
+        }
     }
 }
 

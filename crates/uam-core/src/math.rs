@@ -137,6 +137,10 @@ mod tests {
         let a = Vector3::new(0.3, -1.2, 2.0);
         let b = Vector3::new(-0.7, 0.4, 1.1);
         assert_relative_eq!(skew(&a) * b, a.cross(&b), epsilon = 1e-15);
-        assert_relative_eq!(rot_y(0.4) * Vector3::z(), Vector3::new(0.4f64.sin(), 0.0, 0.4f64.cos()), epsilon = 1e-15);
+        assert_relative_eq!(
+            rot_y(0.4) * Vector3::z(),
+            Vector3::new(0.4f64.sin(), 0.0, 0.4f64.cos()),
+            epsilon = 1e-15
+        );
     }
 }

@@ -43,7 +43,13 @@ impl Actuators {
 
     /// From `[ω1, ω2, ω3, α1, α3]`.
     pub fn from_array(a: [f64; 5]) -> Self {
-        Actuators { omega1: a[0], omega2: a[1], omega3: a[2], alpha1: a[3], alpha3: a[4] }
+        Actuators {
+            omega1: a[0],
+            omega2: a[1],
+            omega3: a[2],
+            alpha1: a[3],
+            alpha3: a[4],
+        }
     }
 
     /// All five values finite.
@@ -89,7 +95,13 @@ pub fn actuators_from_control(u: &Vector5, v: &VehicleParams) -> (Actuators, boo
     let (omega1, alpha1) = main(u[0], u[1]);
     let (omega3, alpha3) = main(u[2], u[3]);
     let omega2 = libm::copysign(libm::sqrt(u[4].abs()), u[4]);
-    let raw = Actuators { omega1, omega2, omega3, alpha1, alpha3 };
+    let raw = Actuators {
+        omega1,
+        omega2,
+        omega3,
+        alpha1,
+        alpha3,
+    };
     let cl = raw.clamped(v);
     (cl, cl != raw)
 }
@@ -213,7 +225,9 @@ mod tests {
 
     /// A tiny deterministic generator for test inputs.
     fn lcg(state: &mut u64) -> f64 {
-        *state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((*state >> 11) as f64) / ((1u64 << 53) as f64)
     }
 
@@ -235,7 +249,12 @@ mod tests {
             let scale = f.norm().max(m.norm()).max(1.0);
             for r in 0..3 {
                 assert!((w[r] - f[r]).abs() <= 1e-12 * scale, "F{r}: {} vs {}", w[r], f[r]);
-                assert!((w[r + 3] - m[r]).abs() <= 1e-12 * scale, "M{r}: {} vs {}", w[r + 3], m[r]);
+                assert!(
+                    (w[r + 3] - m[r]).abs() <= 1e-12 * scale,
+                    "M{r}: {} vs {}",
+                    w[r + 3],
+                    m[r]
+                );
             }
         }
     }
@@ -243,7 +262,13 @@ mod tests {
     #[test]
     fn eq9_inverts_eq8_inside_ranges() {
         let v = VehicleParams::default();
-        let a = Actuators { omega1: 500.0, omega2: -300.0, omega3: 650.0, alpha1: 0.3, alpha3: -1.2 };
+        let a = Actuators {
+            omega1: 500.0,
+            omega2: -300.0,
+            omega3: 650.0,
+            alpha1: 0.3,
+            alpha3: -1.2,
+        };
         let (b, clamped) = actuators_from_control(&control_from_actuators(&a), &v);
         assert!(!clamped);
         assert_relative_eq!(b.omega1, a.omega1, epsilon = 1e-9);
@@ -267,11 +292,20 @@ mod tests {
         // Positive tilt tilts thrust forward.
         assert!(mix.props[0].axis(0.3).x > 0.0);
         // Equal main thrust at zero tilt: no roll from thrust, mains' reaction torques cancel.
-        let a = Actuators { omega1: 500.0, omega2: 0.0, omega3: 500.0, alpha1: 0.0, alpha3: 0.0 };
+        let a = Actuators {
+            omega1: 500.0,
+            omega2: 0.0,
+            omega3: 500.0,
+            alpha1: 0.0,
+            alpha3: 0.0,
+        };
         let (f, m) = mix.wrench(&a);
         assert!(f.y.abs() < 1e-12 && m.x.abs() < 1e-12 && m.z.abs() < 1e-12);
         // Tail thrust up pitches the nose up (negative My? tail at x<0 lifting: M = r×F, r=(−0.45,0,0), F=+z ⇒ My = +0.45F).
-        let a = Actuators { omega2: 500.0, ..Default::default() };
+        let a = Actuators {
+            omega2: 500.0,
+            ..Default::default()
+        };
         assert!(mix.wrench(&a).1.y > 0.0);
     }
 }

@@ -80,7 +80,14 @@ pub struct Inertia {
 impl Inertia {
     /// Diagonal inertia.
     pub const fn diag(ixx: f64, iyy: f64, izz: f64) -> Self {
-        Inertia { ixx, iyy, izz, ixy: 0.0, ixz: 0.0, iyz: 0.0 }
+        Inertia {
+            ixx,
+            iyy,
+            izz,
+            ixy: 0.0,
+            ixz: 0.0,
+            iyz: 0.0,
+        }
     }
 
     /// The tensor `[[Ixx, −Ixy, −Ixz], [−Ixy, Iyy, −Iyz], [−Ixz, −Iyz, Izz]]` [kg·m²].
@@ -166,7 +173,14 @@ impl Default for VehicleParams {
     fn default() -> Self {
         VehicleParams {
             mass: 5.0,
-            inertia: Inertia { ixx: 0.0667, iyy: 0.1492, izz: 0.2019, ixy: 0.0, ixz: 0.0147, iyz: 0.0 },
+            inertia: Inertia {
+                ixx: 0.0667,
+                iyy: 0.1492,
+                izz: 0.2019,
+                ixy: 0.0,
+                ixz: 0.0147,
+                iyz: 0.0,
+            },
             size: [1.0, 0.8, 0.2],
             main_prop_position: [0.25, 0.35, 0.05],
             tail_prop_position: [-0.45, 0.0, 0.0],
@@ -193,7 +207,10 @@ impl VehicleParams {
         finite3("vehicle.size", &self.size)?;
         finite3("vehicle.main_prop_position", &self.main_prop_position)?;
         if self.main_prop_position[1] <= 0.0 {
-            return Err(err("vehicle.main_prop_position", "y must be > 0 (p1 is the left propeller)"));
+            return Err(err(
+                "vehicle.main_prop_position",
+                "y must be > 0 (p1 is the left propeller)",
+            ));
         }
         finite3("vehicle.tail_prop_position", &self.tail_prop_position)?;
         finite("vehicle.dihedral", self.dihedral)?;
@@ -204,7 +221,10 @@ impl VehicleParams {
         non_negative("vehicle.cq_main", self.cq_main)?;
         positive("vehicle.ct_tail", self.ct_tail)?;
         non_negative("vehicle.cq_tail", self.cq_tail)?;
-        for (f, s) in [("vehicle.spin_main_left", self.spin_main_left), ("vehicle.spin_tail", self.spin_tail)] {
+        for (f, s) in [
+            ("vehicle.spin_main_left", self.spin_main_left),
+            ("vehicle.spin_tail", self.spin_tail),
+        ] {
             if s != 1.0 && s != -1.0 {
                 return Err(err(f, "spin sense must be +1 or -1"));
             }
@@ -216,8 +236,12 @@ impl VehicleParams {
         if self.tilt_min >= self.tilt_max {
             return Err(err("vehicle.tilt_max", "tilt range is empty (tilt_min >= tilt_max)"));
         }
-        if self.tilt_min < -core::f64::consts::FRAC_PI_2 - 1e-12 || self.tilt_max > core::f64::consts::FRAC_PI_2 + 1e-12 {
-            return Err(err("vehicle.tilt_max", "tilt range must lie inside [-pi/2, pi/2] (eq. 9 uses atan2)"));
+        if self.tilt_min < -core::f64::consts::FRAC_PI_2 - 1e-12 || self.tilt_max > core::f64::consts::FRAC_PI_2 + 1e-12
+        {
+            return Err(err(
+                "vehicle.tilt_max",
+                "tilt range must lie inside [-pi/2, pi/2] (eq. 9 uses atan2)",
+            ));
         }
         non_negative("vehicle.linear_drag", self.linear_drag)?;
         Ok(())
@@ -238,7 +262,11 @@ pub struct ActuatorParams {
 
 impl Default for ActuatorParams {
     fn default() -> Self {
-        ActuatorParams { motor_tau: 0.03, tilt_tau: 0.03, tilt_rate_max: 6.0 }
+        ActuatorParams {
+            motor_tau: 0.03,
+            tilt_tau: 0.03,
+            tilt_rate_max: 6.0,
+        }
     }
 }
 
@@ -332,7 +360,11 @@ pub struct PayloadParams {
 
 impl Default for PayloadParams {
     fn default() -> Self {
-        PayloadParams { attached: true, mass: 1.0, radius: 0.05 }
+        PayloadParams {
+            attached: true,
+            mass: 1.0,
+            radius: 0.05,
+        }
     }
 }
 
@@ -420,7 +452,10 @@ pub struct EnvironmentParams {
 
 impl Default for EnvironmentParams {
     fn default() -> Self {
-        EnvironmentParams { gravity: crate::math::G0, integration_step: 1e-3 }
+        EnvironmentParams {
+            gravity: crate::math::G0,
+            integration_step: 1e-3,
+        }
     }
 }
 
@@ -429,7 +464,10 @@ impl EnvironmentParams {
         non_negative("environment.gravity", self.gravity)?;
         positive("environment.integration_step", self.integration_step)?;
         if self.integration_step > 1e-3 + 1e-15 {
-            return Err(err("environment.integration_step", "must be <= 1 ms (RK4 at 1 kHz or finer)"));
+            return Err(err(
+                "environment.integration_step",
+                "must be <= 1 ms (RK4 at 1 kHz or finer)",
+            ));
         }
         Ok(())
     }

@@ -24,7 +24,13 @@ pub const PAYLOAD_MASS: &str = "payload.mass";
 pub const SENS_GYRO: [&str; 3] = ["sens.gyro.p", "sens.gyro.q", "sens.gyro.r"];
 pub const SENS_ACCEL: [&str; 3] = ["sens.accel.x", "sens.accel.y", "sens.accel.z"];
 /// Measured actuators `[ω1, ω2, ω3, α1, α3]`.
-pub const SENS_ACT: [&str; 5] = ["sens.omega1", "sens.omega2", "sens.omega3", "sens.alpha1", "sens.alpha3"];
+pub const SENS_ACT: [&str; 5] = [
+    "sens.omega1",
+    "sens.omega2",
+    "sens.omega3",
+    "sens.alpha1",
+    "sens.alpha3",
+];
 pub const SENS_P: [&str; 3] = ["sens.pE", "sens.pN", "sens.pU"];
 pub const SENS_V: [&str; 3] = ["sens.vE", "sens.vN", "sens.vU"];
 pub const SENS_EULER: [&str; 3] = ["sens.phi", "sens.theta", "sens.psi"];
@@ -43,15 +49,27 @@ pub const TRUTH_R_OFF: [&str; 3] = ["truth.r_off.x", "truth.r_off.y", "truth.r_o
 pub const TRUTH_MASS: &str = "truth.mass";
 
 /// Controller diagnostics: Acc_cmd and filtered Acc `[Ṗ, Q̇, Ṙ, a^P_x, a^P_z]`.
-pub const CTRL_ACC_CMD: [&str; 5] = ["ctrl.acc_cmd.dP", "ctrl.acc_cmd.dQ", "ctrl.acc_cmd.dR", "ctrl.acc_cmd.ax", "ctrl.acc_cmd.az"];
-pub const CTRL_ACC: [&str; 5] = ["ctrl.acc.dP", "ctrl.acc.dQ", "ctrl.acc.dR", "ctrl.acc.ax", "ctrl.acc.az"];
+pub const CTRL_ACC_CMD: [&str; 5] = [
+    "ctrl.acc_cmd.dP",
+    "ctrl.acc_cmd.dQ",
+    "ctrl.acc_cmd.dR",
+    "ctrl.acc_cmd.ax",
+    "ctrl.acc_cmd.az",
+];
+pub const CTRL_ACC: [&str; 5] = [
+    "ctrl.acc.dP",
+    "ctrl.acc.dQ",
+    "ctrl.acc.dR",
+    "ctrl.acc.ax",
+    "ctrl.acc.az",
+];
 pub const CTRL_PHI_CMD: &str = "ctrl.phi_cmd";
 pub const CTRL_HEALTH: &str = "ctrl.health";
 
 /// The 16 adaptive weights K̂ in the paper's order.
 pub const K_HAT: [&str; 16] = [
-    "ctrl.K11", "ctrl.K12", "ctrl.K13", "ctrl.K14", "ctrl.K15", "ctrl.K21", "ctrl.K22", "ctrl.K23", "ctrl.K24", "ctrl.K25",
-    "ctrl.K34", "ctrl.K35", "ctrl.K44", "ctrl.K52", "ctrl.K54", "ctrl.K55",
+    "ctrl.K11", "ctrl.K12", "ctrl.K13", "ctrl.K14", "ctrl.K15", "ctrl.K21", "ctrl.K22", "ctrl.K23", "ctrl.K24",
+    "ctrl.K25", "ctrl.K34", "ctrl.K35", "ctrl.K44", "ctrl.K52", "ctrl.K54", "ctrl.K55",
 ];
 
 /// `ctrl.Ghat_inv_ij` (controller) and `truth.Ginv_ij` (plant), row-major, 1-based.
@@ -84,13 +102,33 @@ mod tests {
             all[n] = s;
             n += 1;
         };
-        for s in REF_P.iter().chain(&REF_V).chain(&REF_A).chain(&ARM_Q_CMD).chain(&SENS_GYRO).chain(&SENS_ACCEL) {
+        for s in REF_P
+            .iter()
+            .chain(&REF_V)
+            .chain(&REF_A)
+            .chain(&ARM_Q_CMD)
+            .chain(&SENS_GYRO)
+            .chain(&SENS_ACCEL)
+        {
             push(s);
         }
-        for s in SENS_ACT.iter().chain(&SENS_P).chain(&SENS_V).chain(&SENS_EULER).chain(&CMD_ACT).chain(&TRUTH_P) {
+        for s in SENS_ACT
+            .iter()
+            .chain(&SENS_P)
+            .chain(&SENS_V)
+            .chain(&SENS_EULER)
+            .chain(&CMD_ACT)
+            .chain(&TRUTH_P)
+        {
             push(s);
         }
-        for s in TRUTH_EULER.iter().chain(&TRUTH_OMEGA).chain(&TRUTH_ACC).chain(&TRUTH_Q).chain(&TRUTH_R_OFF) {
+        for s in TRUTH_EULER
+            .iter()
+            .chain(&TRUTH_OMEGA)
+            .chain(&TRUTH_ACC)
+            .chain(&TRUTH_Q)
+            .chain(&TRUTH_R_OFF)
+        {
             push(s);
         }
         for s in CTRL_ACC_CMD.iter().chain(&CTRL_ACC).chain(&K_HAT) {
@@ -102,14 +140,25 @@ mod tests {
                 push(G_TRUE_INV[r][c]);
             }
         }
-        for s in [REF_THETA, REF_PSI, PAYLOAD_ATTACHED, PAYLOAD_MASS, TRUTH_MASS, CTRL_PHI_CMD, CTRL_HEALTH] {
+        for s in [
+            REF_THETA,
+            REF_PSI,
+            PAYLOAD_ATTACHED,
+            PAYLOAD_MASS,
+            TRUTH_MASS,
+            CTRL_PHI_CMD,
+            CTRL_HEALTH,
+        ] {
             push(s);
         }
         let names = &all[..n];
         for (i, a) in names.iter().enumerate() {
             for part in a.split('.') {
                 let first = part.chars().next().unwrap();
-                assert!(first.is_ascii_alphabetic() || first == '_', "{a}: part `{part}` must start with a letter");
+                assert!(
+                    first.is_ascii_alphabetic() || first == '_',
+                    "{a}: part `{part}` must start with a letter"
+                );
                 assert!(part.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'), "{a}");
             }
             for b in &names[i + 1..] {

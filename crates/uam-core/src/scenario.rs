@@ -27,7 +27,12 @@ pub struct ArmProfile {
 
 impl Default for ArmProfile {
     fn default() -> Self {
-        ArmProfile { pose1: POSE1, pose2: POSE2, t0: 5.0, w: 0.43 / 0.53 }
+        ArmProfile {
+            pose1: POSE1,
+            pose2: POSE2,
+            t0: 5.0,
+            w: 0.43 / 0.53,
+        }
     }
 }
 
@@ -143,7 +148,11 @@ impl Scenario {
 
     /// Paper §5.2 (taken literally in our frames; SPEC §5).
     pub fn helix() -> Self {
-        Scenario { kind: ScenarioKind::Helix, t_end: 35.0, ..Scenario::step() }
+        Scenario {
+            kind: ScenarioKind::Helix,
+            t_end: 35.0,
+            ..Scenario::step()
+        }
     }
 
     pub fn of_kind(kind: ScenarioKind) -> Self {
@@ -165,7 +174,13 @@ impl Scenario {
         };
         match self.kind {
             ScenarioKind::Step => {
-                let on = |i: usize| if t >= self.step_times[i] { self.step_sizes[i] } else { 0.0 };
+                let on = |i: usize| {
+                    if t >= self.step_times[i] {
+                        self.step_sizes[i]
+                    } else {
+                        0.0
+                    }
+                };
                 s.p_enu[0] += on(0);
                 s.p_enu[1] += on(1);
                 s.p_enu[2] += on(2);
@@ -175,7 +190,11 @@ impl Scenario {
             ScenarioKind::Helix => {
                 let [r, w, climb] = self.helix;
                 let (sn, cs) = (libm::sin(w * t), libm::cos(w * t));
-                s.p_enu = [self.start[0] + r * cs - r, self.start[1] + r * sn, self.start[2] + climb * t];
+                s.p_enu = [
+                    self.start[0] + r * cs - r,
+                    self.start[1] + r * sn,
+                    self.start[2] + climb * t,
+                ];
                 s.v_enu = [-r * w * sn, r * w * cs, climb];
                 s.a_enu = [-r * w * w * cs, -r * w * w * sn, 0.0];
                 s.psi = -w * t;

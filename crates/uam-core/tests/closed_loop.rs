@@ -93,10 +93,7 @@ fn uav_step_sequence_tracks_without_windup() {
         let target = step_ref(t0).p_enu[axis];
         let overshoot = max_over(&log, t0, t0 + 6.0, |s| s.p[axis] - target);
         let settled = at(&log, t0 + 5.9).p[axis] - target;
-        eprintln!(
-            "axis {axis}: overshoot {overshoot:.3} m, error after 5.9 s {settled:.3} m, integrators {:?}",
-            c.position_integrators()
-        );
+        eprintln!("axis {axis}: overshoot {overshoot:.3} m, error after 5.9 s {settled:.3} m");
         assert!(overshoot < 0.1, "axis {axis}: overshoot {overshoot} m");
         assert!(
             settled.abs() < 0.06,
@@ -171,6 +168,56 @@ fn locked_arm_fixed_is_lost_adaptive_keeps_control() {
     }
     assert!(lost[0].is_some(), "fixed G_ini⁻¹ kept control: test not discriminating");
     assert_eq!(lost[1], None, "adaptive lost control");
+}
+
+/// SPEC §5.2 helical turn climb with its analytic velocity and acceleration.
+fn helix_ref(t: f64) -> Reference {
+    let w = 0.4;
+    let (s, c) = ((w * t).sin(), (w * t).cos());
+    Reference {
+        p_enu: [2.0 * c - 2.0, 2.0 * s, 0.1 * t + 2.0],
+        theta: 0.0,
+        psi: -w * t,
+        v_enu_ff: [-2.0 * w * s, 2.0 * w * c, 0.1],
+        a_enu_ff: [-2.0 * w * w * c, -2.0 * w * w * s, 0.0],
+    }
+}
+
+fn position_rms(log: &[Sample]) -> f64 {
+    (log.iter()
+        .map(|s| (s.p - Vector3::from(s.reference.p_enu)).norm_squared())
+        .sum::<f64>()
+        / log.len() as f64)
+        .sqrt()
+}
+
+#[test]
+fn locked_arm_helix() {
+    // Helix with the arm locked in Pose 1 + 1 kg, SPEC noise, adaptation from 0 s.
+    let v = VehicleParams::default();
+    let mp = uam_mass_properties(&v, [-0.9, 1.3, 1.3], 1.0);
+    let run = |law: LawKind, accel_ff: bool| {
+        let mut p = params(law, 0.0);
+        p.feed_forward = accel_ff;
+        let mut c = Controller::new(p).unwrap();
+        let mut plant = Plant::hover(v, mp, Vector3::new(0.0, 0.0, 2.0));
+        plant.noise = Noise::spec();
+        fly(&mut c, &mut plant, 35.0, helix_ref, |_, _| {})
+    };
+    let fixed = run(LawKind::Fixed, false);
+    let lost = loss_of_control(&fixed);
+    assert!(lost.is_some_and(|t| t < 10.0), "fixed G_ini⁻¹ not lost: {lost:?}");
+    for (accel_ff, rms_max) in [(false, 0.3), (true, 0.15)] {
+        let log = run(LawKind::Kalman, accel_ff);
+        assert_eq!(
+            loss_of_control(&log),
+            None,
+            "adaptive lost control (accel ff {accel_ff})"
+        );
+        let rms = position_rms(&log);
+        eprintln!("helix, adaptive, accel ff {accel_ff}: position RMS {rms:.3} m");
+        assert!(rms < rms_max, "position RMS {rms} m (accel ff {accel_ff})");
+    }
 }
 
 #[test]

@@ -49,7 +49,10 @@ mod tests {
             Err(LoadError::Invalid(e)) => assert_eq!(e.field, "vehicle.mass"),
             other => panic!("expected an invalid-parameter error, got {other:?}"),
         }
-        assert!(matches!(params_from_json(r#"{"vehicle": {"mas": 2.0}}"#), Err(LoadError::Parse(_))));
+        assert!(matches!(
+            params_from_json(r#"{"vehicle": {"mas": 2.0}}"#),
+            Err(LoadError::Parse(_))
+        ));
         // Round trip.
         let text = serde_json::to_string(&PlantParams::default()).unwrap();
         assert_eq!(params_from_json(&text).unwrap(), PlantParams::default());

@@ -62,7 +62,11 @@ impl BodyModel {
             base: Vector3::from(arm.base_position),
             length: arm.link_length,
         };
-        let pm = if arm.attached && payload.attached { payload.mass } else { 0.0 };
+        let pm = if arm.attached && payload.attached {
+            payload.mass
+        } else {
+            0.0
+        };
         let pi = payload.sphere_inertia(pm);
         m.set_payload(pm, pi);
         m
@@ -167,7 +171,11 @@ pub fn composite(model: &BodyModel, kin: &Kinematics) -> MassProperties {
     let r_off = mc / m;
     let s = skew(&r_off);
     // Parallel-axis theorem back to the composite CoM: J_c = J_O + m [c]×².
-    MassProperties { mass: m, r_off, inertia: j_o + s * s * m }
+    MassProperties {
+        mass: m,
+        r_off,
+        inertia: j_o + s * s * m,
+    }
 }
 
 /// Result of one dynamics evaluation.
@@ -215,13 +223,17 @@ pub fn base_acceleration(
     }
     let smc = skew(&mc);
     let mut a = Matrix6::zeros();
-    a.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::from_diagonal_element(m));
+    a.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::from_diagonal_element(m));
     a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-smc));
     a.fixed_view_mut::<3, 3>(3, 0).copy_from(&smc);
     a.fixed_view_mut::<3, 3>(3, 3).copy_from(&j_o);
     let rhs = Vector6::new(rhs_f.x, rhs_f.y, rhs_f.z, rhs_m.x, rhs_m.y, rhs_m.z);
     let x = Cholesky::new(a)?.solve(&rhs);
-    Some(BaseAcceleration { a_o: Vector3::new(x[0], x[1], x[2]), alpha: Vector3::new(x[3], x[4], x[5]) })
+    Some(BaseAcceleration {
+        a_o: Vector3::new(x[0], x[1], x[2]),
+        alpha: Vector3::new(x[3], x[4], x[5]),
+    })
 }
 
 /// Joint torques about +y (positive drives the joint angle up) needed for the
@@ -240,7 +252,8 @@ pub fn joint_torques(
     for b in 1..NB {
         let mb = model.mass[b];
         let c = kin.c[b];
-        let big_a = acc.a_o + acc.alpha.cross(&c) + omega.cross(&omega.cross(&c)) + omega.cross(&kin.cd[b]) * 2.0 + kin.cdd[b];
+        let big_a =
+            acc.a_o + acc.alpha.cross(&c) + omega.cross(&omega.cross(&c)) + omega.cross(&kin.cd[b]) * 2.0 + kin.cdd[b];
         let big_omega = omega + ey * kin.ad[b];
         let omega_dot = acc.alpha + ey * kin.add[b] + omega.cross(&(ey * kin.ad[b]));
         let ib = &kin.inertia[b];

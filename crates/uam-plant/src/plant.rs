@@ -228,7 +228,13 @@ pub struct PlantSnapshot {
 
 impl From<Plant> for PlantSnapshot {
     fn from(p: Plant) -> Self {
-        PlantSnapshot { params: p.params, state: p.state, inputs: p.inputs, rng: p.rng, sensors: p.sensors }
+        PlantSnapshot {
+            params: p.params,
+            state: p.state,
+            inputs: p.inputs,
+            rng: p.rng,
+            sensors: p.sensors,
+        }
     }
 }
 
@@ -441,7 +447,10 @@ impl Plant {
     fn sample_sensors(&mut self) {
         let s = self.state;
         let sp = self.params.sensors;
-        let sf = self.current_eval().map(|e| e.acc.a_o - e.g_b).unwrap_or_else(|| Vector3::repeat(f64::NAN));
+        let sf = self
+            .current_eval()
+            .map(|e| e.acc.a_o - e.g_b)
+            .unwrap_or_else(|| Vector3::repeat(f64::NAN));
         let (phi, theta, psi) = s.euler();
         let mut r = SensorReadings {
             gyro: [s.omega.x, s.omega.y, s.omega.z],

@@ -69,7 +69,12 @@ pub fn hover_trim(params: &PlantParams, q: &Vector3<f64>, theta: f64, psi: f64) 
         let r = residual(&u, phi);
         if r.norm() <= 1e-12 * scale {
             let (actuators, saturated) = actuators_from_control(&u, &params.vehicle);
-            return Ok(Trim { u, actuators, phi, saturated });
+            return Ok(Trim {
+                u,
+                actuators,
+                phi,
+                saturated,
+            });
         }
         let mut j = Matrix6::zeros();
         j.fixed_view_mut::<6, 5>(0, 0).copy_from(&mixer.b);

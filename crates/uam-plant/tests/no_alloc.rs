@@ -32,8 +32,18 @@ fn plant_step_does_not_allocate() {
     use nalgebra::Vector3;
     use uam_core::scenario::{ArmProfile, POSE1};
     use uam_plant::{Plant, PlantParams};
-    let (mut plant, _) = Plant::new_trimmed(PlantParams::default(), Vector3::new(0.0, 0.0, 2.0), Vector3::from(POSE1), 0.0, 0.0).unwrap();
-    let profile = ArmProfile { t0: 0.0, ..ArmProfile::default() };
+    let (mut plant, _) = Plant::new_trimmed(
+        PlantParams::default(),
+        Vector3::new(0.0, 0.0, 2.0),
+        Vector3::from(POSE1),
+        0.0,
+        0.0,
+    )
+    .unwrap();
+    let profile = ArmProfile {
+        t0: 0.0,
+        ..ArmProfile::default()
+    };
     let mut inputs = *plant.inputs();
     ACTIVE.with(|a| a.set(true));
     for k in 0..2000 {

@@ -1,6 +1,8 @@
 //! Physics invariants of the plant: conservation laws, closed-form rigid-body
 //! cases, composite inertia, true G against finite differences, trim.
 
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::{Matrix3, Vector3};
 use uam_core::effectiveness::GForm;
 use uam_core::math::{rotation_from_euler, skew};
@@ -24,11 +26,19 @@ fn rel_err(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
 fn momentum_is_conserved_while_the_arm_moves() {
     let mut params = quiet(PlantParams::default());
     params.environment.gravity = 0.0;
-    let mut s = PlantState::at_rest(Vector3::new(1.0, -2.0, 3.0), (0.1, -0.2, 0.3), Vector3::from(POSE1), Actuators::default());
+    let mut s = PlantState::at_rest(
+        Vector3::new(1.0, -2.0, 3.0),
+        (0.1, -0.2, 0.3),
+        Vector3::from(POSE1),
+        Actuators::default(),
+    );
     s.velocity = Vector3::new(0.5, -0.3, 0.2);
     s.omega = Vector3::new(0.2, -0.1, 0.3);
     let mut plant = Plant::new(params, s).unwrap();
-    let profile = ArmProfile { t0: 0.0, ..ArmProfile::default() };
+    let profile = ArmProfile {
+        t0: 0.0,
+        ..ArmProfile::default()
+    };
     let (p0, l0) = plant.momentum();
     let mut inputs = *plant.inputs();
     let mut moved = 0.0f64;
@@ -41,8 +51,16 @@ fn momentum_is_conserved_while_the_arm_moves() {
     }
     assert!(moved > 0.6, "the arm must actually move ({moved} rad)");
     let (p1, l1) = plant.momentum();
-    assert!(rel_err(&p1, &p0) <= 1e-8, "linear momentum drift {:e}", rel_err(&p1, &p0));
-    assert!(rel_err(&l1, &l0) <= 1e-8, "angular momentum drift {:e}", rel_err(&l1, &l0));
+    assert!(
+        rel_err(&p1, &p0) <= 1e-8,
+        "linear momentum drift {:e}",
+        rel_err(&p1, &p0)
+    );
+    assert!(
+        rel_err(&l1, &l0) <= 1e-8,
+        "angular momentum drift {:e}",
+        rel_err(&l1, &l0)
+    );
 }
 
 #[test]
@@ -50,7 +68,12 @@ fn momentum_changes_without_reaction_terms_would_be_detected() {
     // Sanity of the invariant itself: the same arm motion with gravity on
     // changes the linear momentum by m·g·t, which the check must see.
     let params = quiet(PlantParams::default());
-    let s = PlantState::at_rest(Vector3::zeros(), (0.0, 0.0, 0.0), Vector3::from(POSE1), Actuators::default());
+    let s = PlantState::at_rest(
+        Vector3::zeros(),
+        (0.0, 0.0, 0.0),
+        Vector3::from(POSE1),
+        Actuators::default(),
+    );
     let mut plant = Plant::new(params, s).unwrap();
     let m = plant.mass_properties().mass;
     plant.advance(0.5).unwrap();
@@ -61,13 +84,22 @@ fn momentum_changes_without_reaction_terms_would_be_detected() {
 #[test]
 fn free_fall_is_exact() {
     let params = quiet(PlantParams::default());
-    let mut s = PlantState::at_rest(Vector3::new(0.0, 0.0, 100.0), (0.0, 0.0, 0.0), Vector3::from(POSE2), Actuators::default());
+    let mut s = PlantState::at_rest(
+        Vector3::new(0.0, 0.0, 100.0),
+        (0.0, 0.0, 0.0),
+        Vector3::from(POSE2),
+        Actuators::default(),
+    );
     s.velocity = Vector3::new(1.0, 2.0, 3.0);
     let mut plant = Plant::new(params, s).unwrap();
     plant.advance(2.0).unwrap();
     let t = 2.0;
     let expect = Vector3::new(t, 2.0 * t, 100.0 + 3.0 * t - 0.5 * 9.81 * t * t);
-    assert!((plant.state().position - expect).norm() < 1e-9, "{}", plant.state().position);
+    assert!(
+        (plant.state().position - expect).norm() < 1e-9,
+        "{}",
+        plant.state().position
+    );
     // An accelerometer in free fall reads zero.
     let a = plant.sensors().accel;
     assert!(a.iter().all(|x| x.abs() < 1e-9), "{a:?}");
@@ -78,7 +110,12 @@ fn constant_torque_about_a_principal_axis() {
     // Arm-less UAV, y is a principal axis (Ixy = Iyz = 0): θ(t) = ½ (M/Iyy) t².
     let mut params = quiet(PlantParams::uav_only());
     params.environment.gravity = 0.0;
-    let s = PlantState::at_rest(Vector3::zeros(), (0.0, 0.0, 0.0), Vector3::zeros(), Actuators::default());
+    let s = PlantState::at_rest(
+        Vector3::zeros(),
+        (0.0, 0.0, 0.0),
+        Vector3::zeros(),
+        Actuators::default(),
+    );
     let mut plant = Plant::new(params, s).unwrap();
     let mut inputs = *plant.inputs();
     let m_y = 0.3;
@@ -91,14 +128,22 @@ fn constant_torque_about_a_principal_axis() {
     assert!((theta - 0.5 * m_y / iyy * t * t).abs() < 1e-9, "θ = {theta}");
     assert!(phi.abs() < 1e-12 && psi.abs() < 1e-12);
     assert!((plant.state().omega.y - m_y / iyy * t).abs() < 1e-9);
-    assert!(plant.state().position.norm() < 1e-12, "a pure moment must not move the CoM");
+    assert!(
+        plant.state().position.norm() < 1e-12,
+        "a pure moment must not move the CoM"
+    );
 }
 
 #[test]
 fn torque_free_rotation_keeps_energy_and_angular_momentum() {
     let mut params = quiet(PlantParams::uav_only());
     params.environment.gravity = 0.0;
-    let mut s = PlantState::at_rest(Vector3::zeros(), (0.0, 0.0, 0.0), Vector3::zeros(), Actuators::default());
+    let mut s = PlantState::at_rest(
+        Vector3::zeros(),
+        (0.0, 0.0, 0.0),
+        Vector3::zeros(),
+        Actuators::default(),
+    );
     s.omega = Vector3::new(1.0, 0.5, 2.0);
     let mut plant = Plant::new(params, s).unwrap();
     let i = params.vehicle.inertia.matrix();
@@ -118,7 +163,8 @@ fn torque_free_rotation_keeps_energy_and_angular_momentum() {
 /// parallel-axis theorem, no code shared with the plant.
 fn reference_mass_properties(p: &PlantParams, q: [f64; 3], payload: f64) -> (f64, Vector3<f64>, Matrix3<f64>) {
     let arm = &p.arm;
-    let mut bodies: Vec<(f64, Vector3<f64>, Matrix3<f64>)> = vec![(p.vehicle.mass, Vector3::zeros(), p.vehicle.inertia.matrix())];
+    let mut bodies: Vec<(f64, Vector3<f64>, Matrix3<f64>)> =
+        vec![(p.vehicle.mass, Vector3::zeros(), p.vehicle.inertia.matrix())];
     let mut joint = Vector3::from(arm.base_position);
     let mut angle = 0.0;
     for i in 0..3 {
@@ -127,7 +173,11 @@ fn reference_mass_properties(p: &PlantParams, q: [f64; 3], payload: f64) -> (f64
         let (c, s) = (angle.cos(), angle.sin());
         let r = Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c);
         let l = arm.link_length[i];
-        bodies.push((arm.link_mass[i], joint + d * (l / 2.0), r * arm.link_inertia[i].matrix() * r.transpose()));
+        bodies.push((
+            arm.link_mass[i],
+            joint + d * (l / 2.0),
+            r * arm.link_inertia[i].matrix() * r.transpose(),
+        ));
         joint += d * l;
     }
     let ip = 0.4 * payload * p.payload.radius.powi(2);
@@ -154,7 +204,12 @@ fn composite_inertia_matches_sum_of_bodies() {
         let payload = 2.0 * rnd();
         let mut params = quiet(PlantParams::default());
         params.payload.mass = payload;
-        let s = PlantState::at_rest(Vector3::zeros(), (0.0, 0.0, 0.0), Vector3::from(q), Actuators::default());
+        let s = PlantState::at_rest(
+            Vector3::zeros(),
+            (0.0, 0.0, 0.0),
+            Vector3::from(q),
+            Actuators::default(),
+        );
         let plant = Plant::new(params, s).unwrap();
         let mp = plant.mass_properties();
         let (m, c, i) = reference_mass_properties(&params, q, payload);
@@ -218,10 +273,19 @@ fn trim_envelope_across_poses_payloads_and_pitch() {
             assert!(!t.saturated, "trim saturates at q = {q:?}, θ = {theta}");
             let v = &p.vehicle;
             let a = t.actuators;
-            let fr = [a.omega1 / v.omega_main_max, a.omega2.abs() / v.omega_tail_max, a.omega3 / v.omega_main_max];
+            let fr = [
+                a.omega1 / v.omega_main_max,
+                a.omega2.abs() / v.omega_tail_max,
+                a.omega3 / v.omega_main_max,
+            ];
             for i in 0..3 {
                 worst[i] = worst[i].max(fr[i]);
-                assert!(fr[i] <= 0.80, "prop {} at {:.0} % (q = {q:?}, θ = {theta})", i + 1, fr[i] * 100.0);
+                assert!(
+                    fr[i] <= 0.80,
+                    "prop {} at {:.0} % (q = {q:?}, θ = {theta})",
+                    i + 1,
+                    fr[i] * 100.0
+                );
             }
             min_main = min_main.min(fr[0]).min(fr[2]);
             assert!(fr[0] >= 0.10 && fr[2] >= 0.10, "main props below 10 %");
@@ -254,7 +318,8 @@ fn trim_holds_the_vehicle_still() {
 #[test]
 fn accelerometer_in_hover_reads_plus_g() {
     let params = quiet(PlantParams::uav_only());
-    let (mut plant, trim) = Plant::new_trimmed(params, Vector3::new(0.0, 0.0, 2.0), Vector3::zeros(), 0.0, 0.0).unwrap();
+    let (mut plant, trim) =
+        Plant::new_trimmed(params, Vector3::new(0.0, 0.0, 2.0), Vector3::zeros(), 0.0, 0.0).unwrap();
     plant.advance(0.01).unwrap();
     let a = Vector3::from(plant.sensors().accel);
     // Exactly R^T (0, 0, g) for the (tiny) trim roll; (0, 0, 9.81) to within it.
@@ -280,7 +345,11 @@ fn sensor_noise_statistics_and_determinism() {
         plant.advance(0.0).unwrap();
         twin.advance(0.0).unwrap();
         let (s, t) = (plant.sensors(), twin.sensors());
-        assert_eq!(format!("{s:?}"), format!("{t:?}"), "same seed must give bit-identical output");
+        assert_eq!(
+            format!("{s:?}"),
+            format!("{t:?}"),
+            "same seed must give bit-identical output"
+        );
         let tr = plant.state();
         let x = [
             s.gyro[0] - truth_gyro.x,
@@ -302,7 +371,11 @@ fn sensor_noise_statistics_and_determinism() {
     for i in 0..5 {
         let mean = sums[i] / n as f64;
         let sd = (sq[i] / n as f64 - mean * mean).sqrt();
-        assert!((sd / sigma[i] - 1.0).abs() < 0.03, "signal {i}: sd {sd} vs {}", sigma[i]);
+        assert!(
+            (sd / sigma[i] - 1.0).abs() < 0.03,
+            "signal {i}: sd {sd} vs {}",
+            sigma[i]
+        );
     }
     // Another seed gives other noise.
     let mut p2 = params;
@@ -313,23 +386,47 @@ fn sensor_noise_statistics_and_determinism() {
     other.advance(0.0).unwrap();
     assert_ne!(first.sensors().gyro, other.sensors().gyro);
     // Noise off: exact.
-    let mut quiet_plant = Plant::new_trimmed(quiet(params), Vector3::new(0.0, 0.0, 2.0), Vector3::zeros(), 0.0, 0.0).unwrap().0;
+    let mut quiet_plant = Plant::new_trimmed(quiet(params), Vector3::new(0.0, 0.0, 2.0), Vector3::zeros(), 0.0, 0.0)
+        .unwrap()
+        .0;
     quiet_plant.advance(0.0).unwrap();
     assert_eq!(quiet_plant.sensors().actuators, quiet_plant.state().actuators);
 }
 
 #[test]
 fn bad_inputs_are_rejected_and_leave_the_state_untouched() {
-    let (mut plant, _) = Plant::new_trimmed(PlantParams::default(), Vector3::zeros(), Vector3::from(POSE1), 0.0, 0.0).unwrap();
+    let (mut plant, _) =
+        Plant::new_trimmed(PlantParams::default(), Vector3::zeros(), Vector3::from(POSE1), 0.0, 0.0).unwrap();
     plant.advance(0.01).unwrap();
     let before = plant.clone();
     let good = *plant.inputs();
     for bad in [
-        PlantInputs { actuator_cmd: Actuators { omega1: f64::NAN, ..good.actuator_cmd }, ..good },
-        PlantInputs { actuator_cmd: Actuators { alpha3: f64::INFINITY, ..good.actuator_cmd }, ..good },
-        PlantInputs { q_cmd: [0.0, f64::NAN, 0.0], ..good },
-        PlantInputs { payload_mass: -1.0, ..good },
-        PlantInputs { disturbance_force: [f64::NEG_INFINITY, 0.0, 0.0], ..good },
+        PlantInputs {
+            actuator_cmd: Actuators {
+                omega1: f64::NAN,
+                ..good.actuator_cmd
+            },
+            ..good
+        },
+        PlantInputs {
+            actuator_cmd: Actuators {
+                alpha3: f64::INFINITY,
+                ..good.actuator_cmd
+            },
+            ..good
+        },
+        PlantInputs {
+            q_cmd: [0.0, f64::NAN, 0.0],
+            ..good
+        },
+        PlantInputs {
+            payload_mass: -1.0,
+            ..good
+        },
+        PlantInputs {
+            disturbance_force: [f64::NEG_INFINITY, 0.0, 0.0],
+            ..good
+        },
     ] {
         assert!(plant.set_inputs(&bad).is_err());
         assert_eq!(plant, before);
@@ -360,7 +457,10 @@ fn payload_release_and_pickup_change_mass_and_keep_flying_physics() {
     let (f, _) = plant.mixer().wrench(&plant.state().actuators);
     let expect = f / 6.5;
     assert!((a_com - expect).norm() < 1e-9, "{a_com} vs {expect}");
-    assert!(expect.z > 9.81 * 7.5 / 6.5 * 0.999, "lighter at the same thrust: it climbs");
+    assert!(
+        expect.z > 9.81 * 7.5 / 6.5 * 0.999,
+        "lighter at the same thrust: it climbs"
+    );
     i.payload_attached = true;
     i.payload_mass = 2.0;
     plant.set_inputs(&i).unwrap();

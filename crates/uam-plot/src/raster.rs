@@ -321,7 +321,7 @@ impl Stroker<'_> {
             self.advance(&mut st, s);
             while s < s1 {
                 let e = (s + st.rem).min(s1);
-                if st.idx % 2 == 0 {
+                if st.idx.is_multiple_of(2) {
                     self.layer.segment(at(s), at(e), self.half_width);
                 }
                 st.rem -= e - s;

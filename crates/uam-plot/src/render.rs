@@ -660,7 +660,7 @@ impl PanelRenderer<'_> {
                     .filter(|&&o| o)
                     .count();
             }
-            if best.map_or(true, |(b, _)| count < b) {
+            if best.is_none_or(|(b, _)| count < b) {
                 best = Some((count, (lx, ly)));
             }
         }

@@ -164,7 +164,7 @@ pub fn axis_with_step(lo: f64, hi: f64, step: f64) -> Axis {
                 t = 0.0;
             }
             let t = t.max(lo).min(hi);
-            if ticks.last().map_or(true, |&p| t > p) {
+            if ticks.last().is_none_or(|&p| t > p) {
                 ticks.push(t);
             }
         }

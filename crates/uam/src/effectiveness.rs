@@ -35,7 +35,14 @@ impl Relation {
     }
     pub fn label(&self) -> String {
         match self.rhs {
-            Some((b, s)) => format!("G⁻¹{}{} = {}G⁻¹{}{}", self.lhs.0, self.lhs.1, if s < 0.0 { "−" } else { "" }, b.0, b.1),
+            Some((b, s)) => format!(
+                "G⁻¹{}{} = {}G⁻¹{}{}",
+                self.lhs.0,
+                self.lhs.1,
+                if s < 0.0 { "−" } else { "" },
+                b.0,
+                b.1
+            ),
             None => format!("G⁻¹{}{} = 0", self.lhs.0, self.lhs.1),
         }
     }
@@ -75,8 +82,11 @@ pub struct EffectivenessReport {
     pub max_eig_abs_profile: f64,
 }
 
+/// A Table 1 row: left-hand side (row, col), right-hand side and sign (or a zero), tolerance.
+type Table1Row = (usize, usize, Option<((usize, usize), f64)>, f64);
+
 /// Paper Table 1 (the relations eq. 20 relies on).
-fn table1() -> Vec<(usize, usize, Option<((usize, usize), f64)>, f64)> {
+fn table1() -> Vec<Table1Row> {
     vec![
         (3, 1, Some(((1, 1), -1.0)), 1e-9),
         (4, 1, Some(((2, 1), -1.0)), 1e-9),
@@ -168,11 +178,16 @@ pub fn analyse(params: &PlantParams) -> EffectivenessReport {
         })
         .collect();
     let mut sign_count = [0usize; TABLE2.len()];
-    let mut ratios = [[RatioRange { min: f64::INFINITY, max: f64::NEG_INFINITY }; 5]; 5];
+    let mut ratios = [[RatioRange {
+        min: f64::INFINITY,
+        max: f64::NEG_INFINITY,
+    }; 5]; 5];
     let mut samples = 0;
     for q in workspace_poses(&profile) {
         for payload in [0.0, 0.5, 1.0, 1.5, 2.0] {
-            let Some(gt) = g_true_inv(params, q, payload) else { continue };
+            let Some(gt) = g_true_inv(params, q, payload) else {
+                continue;
+            };
             samples += 1;
             for r in rel.iter_mut() {
                 r.worst_uam = r.worst_uam.max(deviation(&gt, r.lhs, r.rhs));
@@ -234,14 +249,21 @@ impl EffectivenessReport {
     /// Markdown report.
     pub fn to_markdown(&self) -> String {
         let mut s = String::new();
-        let _ = writeln!(s, "## Structure of G⁻¹ in our model ({} UAM samples: arm workspace × payload 0–2 kg)\n", self.samples);
+        let _ = writeln!(
+            s,
+            "## Structure of G⁻¹ in our model ({} UAM samples: arm workspace × payload 0–2 kg)\n",
+            self.samples
+        );
         let _ = writeln!(s, "G_ini⁻¹ (UAV only):\n```");
         for i in 0..5 {
             let row: Vec<String> = (0..5).map(|j| format!("{:>12.4e}", self.g_ini_inv[(i, j)])).collect();
             let _ = writeln!(s, "{}", row.join(" "));
         }
         let _ = writeln!(s, "```\n\n### Paper Table 1 (equalities and zeros)\n");
-        let _ = writeln!(s, "| relation | tolerance | UAV: worst dev. | holds | UAM: worst dev. | holds |");
+        let _ = writeln!(
+            s,
+            "| relation | tolerance | UAV: worst dev. | holds | UAM: worst dev. | holds |"
+        );
         let _ = writeln!(s, "|---|---|---|---|---|---|");
         for r in &self.relations {
             let _ = writeln!(
@@ -269,7 +291,10 @@ impl EffectivenessReport {
                 100.0 * c.fraction_uam
             );
         }
-        let _ = writeln!(s, "\n### Range of G_true⁻¹ / G_ini⁻¹ per element (the adaptive weights K̂ are clamped to ±10)\n");
+        let _ = writeln!(
+            s,
+            "\n### Range of G_true⁻¹ / G_ini⁻¹ per element (the adaptive weights K̂ are clamped to ±10)\n"
+        );
         let _ = writeln!(s, "| row | col 1 | col 2 | col 3 | col 4 | col 5 |");
         let _ = writeln!(s, "|---|---|---|---|---|---|");
         for i in 0..5 {

@@ -4,8 +4,11 @@
 //! (`uam-core`) and the plant (`uam-plant`), metrics, CSV/JSON output, plots
 //! and the `uam` command line.
 
+// Index loops over parallel arrays (port names ↔ values) read better than zips here.
+#![allow(clippy::needless_range_loop)]
+
 pub mod effectiveness;
 pub mod metrics;
 pub mod output;
-pub mod runner;
 pub mod plots;
+pub mod runner;

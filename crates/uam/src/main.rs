@@ -9,7 +9,11 @@ use uam::runner::{run, Config, KfChoice, RunResult, RunSpec};
 use uam_core::scenario::ScenarioKind;
 
 #[derive(Parser)]
-#[command(name = "uam", version, about = "Adaptive INDI for the Navig8-UAM: scenarios, results, FMUs")]
+#[command(
+    name = "uam",
+    version,
+    about = "Adaptive INDI for the Navig8-UAM: scenarios, results, FMUs"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -53,6 +57,12 @@ enum Command {
         /// Switch sensor noise off.
         #[arg(long)]
         no_noise: bool,
+        /// Controller parameters as JSON (missing fields take the defaults).
+        #[arg(long)]
+        controller_params: Option<PathBuf>,
+        /// Plant parameters as JSON (missing fields take the defaults).
+        #[arg(long)]
+        plant_params: Option<PathBuf>,
         #[arg(long)]
         out: PathBuf,
     },
@@ -85,8 +95,24 @@ fn main() -> ExitCode {
 
 fn real_main(cli: Cli) -> Result<(), String> {
     match cli.command {
-        Command::Run { scenario, config, seed, adaptation_start, kf, no_noise, out } => {
+        Command::Run {
+            scenario,
+            config,
+            seed,
+            adaptation_start,
+            kf,
+            no_noise,
+            controller_params,
+            plant_params,
+            out,
+        } => {
             let mut spec = RunSpec::new(scenario_kind(scenario), config_of(config));
+            if let Some(path) = controller_params {
+                spec.controller_base = load_controller_params(&path)?;
+            }
+            if let Some(path) = plant_params {
+                spec.plant_base = uam_plant::io::load_params(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            }
             spec.seed = seed;
             spec.adaptation_start = adaptation_start;
             spec.kf = match kf {
@@ -121,7 +147,9 @@ fn real_main(cli: Cli) -> Result<(), String> {
             for r in &results {
                 write_run(&out, r)?;
             }
-            let summary = Summary { runs: results.iter().map(|r| r.summary.clone()).collect() };
+            let summary = Summary {
+                runs: results.iter().map(|r| r.summary.clone()).collect(),
+            };
             write_summary(&out.join("summary.json"), &summary).map_err(|e| e.to_string())?;
             uam::plots::draw_all(&results, &out).map_err(|e| format!("plotting: {e}"))?;
             print!("{}", markdown_table(&summary));
@@ -141,9 +169,20 @@ fn run_parallel(specs: &[RunSpec]) -> Result<Vec<RunResult>, String> {
         let handles: Vec<_> = specs.iter().map(|spec| s.spawn(move || run(spec))).collect();
         handles
             .into_iter()
-            .map(|h| h.join().map_err(|_| "a run panicked".to_string())?.map_err(|e| e.to_string()))
+            .map(|h| {
+                h.join()
+                    .map_err(|_| "a run panicked".to_string())?
+                    .map_err(|e| e.to_string())
+            })
             .collect()
     })
+}
+
+fn load_controller_params(path: &Path) -> Result<uam_core::ControllerParams, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let p: uam_core::ControllerParams = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    p.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(p)
 }
 
 fn scenario_kind(s: ScenarioArg) -> ScenarioKind {

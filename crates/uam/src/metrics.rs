@@ -71,7 +71,14 @@ pub struct LossMonitor {
 
 impl LossMonitor {
     /// Check one sample at time `t`.
-    pub fn check(&mut self, t: f64, pos_err: [f64; 3], euler: [f64; 3], theta_cmd: f64, psi_cmd: f64) -> Option<LossReason> {
+    pub fn check(
+        &mut self,
+        t: f64,
+        pos_err: [f64; 3],
+        euler: [f64; 3],
+        theta_cmd: f64,
+        psi_cmd: f64,
+    ) -> Option<LossReason> {
         let reason = loss_of_control(pos_err, euler, theta_cmd, psi_cmd);
         let persist = |since: &mut Option<f64>, on: bool| -> bool {
             if !on {
@@ -122,7 +129,11 @@ impl ErrorStats {
     }
     pub fn rms(&self) -> [f64; 3] {
         let n = self.n.max(1) as f64;
-        [(self.sum_sq[0] / n).sqrt(), (self.sum_sq[1] / n).sqrt(), (self.sum_sq[2] / n).sqrt()]
+        [
+            (self.sum_sq[0] / n).sqrt(),
+            (self.sum_sq[1] / n).sqrt(),
+            (self.sum_sq[2] / n).sqrt(),
+        ]
     }
     pub fn max(&self) -> [f64; 3] {
         self.max
@@ -191,14 +202,29 @@ mod tests {
     fn loss_rule() {
         let d = |x: f64| x.to_radians();
         assert_eq!(loss_of_control([0.0; 3], [0.0; 3], 0.0, 0.0), None);
-        assert_eq!(loss_of_control([0.0; 3], [d(61.0), 0.0, 0.0], 0.0, 0.0), Some(LossReason::Roll));
+        assert_eq!(
+            loss_of_control([0.0; 3], [d(61.0), 0.0, 0.0], 0.0, 0.0),
+            Some(LossReason::Roll)
+        );
         assert_eq!(loss_of_control([0.0; 3], [0.0, d(-45.0), 0.0], d(-45.0), 0.0), None);
-        assert_eq!(loss_of_control([0.0; 3], [0.0, d(20.0), 0.0], d(-45.0), 0.0), Some(LossReason::Pitch));
+        assert_eq!(
+            loss_of_control([0.0; 3], [0.0, d(20.0), 0.0], d(-45.0), 0.0),
+            Some(LossReason::Pitch)
+        );
         // Wrapped yaw: 179° vs −179° is a 2° error.
         assert_eq!(loss_of_control([0.0; 3], [0.0, 0.0, d(179.0)], 0.0, d(-179.0)), None);
-        assert_eq!(loss_of_control([0.0; 3], [0.0, 0.0, d(100.0)], 0.0, d(30.0)), Some(LossReason::Yaw));
-        assert_eq!(loss_of_control([3.0, 4.1, 0.0], [0.0; 3], 0.0, 0.0), Some(LossReason::Position));
-        assert_eq!(loss_of_control([f64::NAN, 0.0, 0.0], [0.0; 3], 0.0, 0.0), Some(LossReason::NotFinite));
+        assert_eq!(
+            loss_of_control([0.0; 3], [0.0, 0.0, d(100.0)], 0.0, d(30.0)),
+            Some(LossReason::Yaw)
+        );
+        assert_eq!(
+            loss_of_control([3.0, 4.1, 0.0], [0.0; 3], 0.0, 0.0),
+            Some(LossReason::Position)
+        );
+        assert_eq!(
+            loss_of_control([f64::NAN, 0.0, 0.0], [0.0; 3], 0.0, 0.0),
+            Some(LossReason::NotFinite)
+        );
     }
 
     #[test]
@@ -220,7 +246,10 @@ mod tests {
         assert!((lost - ANGLE_PERSISTENCE).abs() < 0.003, "{lost}");
         // Roll counts at once.
         let mut m = LossMonitor::default();
-        assert_eq!(m.check(0.0, [0.0; 3], [d(70.0), 0.0, 0.0], 0.0, 0.0), Some(LossReason::Roll));
+        assert_eq!(
+            m.check(0.0, [0.0; 3], [d(70.0), 0.0, 0.0], 0.0, 0.0),
+            Some(LossReason::Roll)
+        );
     }
 
     #[test]

@@ -140,13 +140,17 @@ pub fn markdown_table(summary: &Summary) -> String {
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             r.scenario,
             r.config,
-            r.lost_control_at_s.map(|t| format!("**{t:.2}**")).unwrap_or_else(|| "—".into()),
+            r.lost_control_at_s
+                .map(|t| format!("**{t:.2}**"))
+                .unwrap_or_else(|| "—".into()),
             v3(r.pos_err_rms_m, 3),
             v3(r.pos_err_max_m, 3),
             v3(r.att_err_rms_deg, 2),
             v3(r.att_err_max_deg, 1),
             r.pos_dev_at_22s_m.map(|v| v3(v, 3)).unwrap_or_else(|| "—".into()),
-            r.adapt_settle_s.map(|t| format!("{t:.2}")).unwrap_or_else(|| "—".into()),
+            r.adapt_settle_s
+                .map(|t| format!("{t:.2}"))
+                .unwrap_or_else(|| "—".into()),
         ));
     }
     s

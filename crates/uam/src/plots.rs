@@ -37,13 +37,17 @@ fn style(c: Config) -> LineStyle {
 fn series(r: &RunResult, f: impl Fn(&Record) -> f64) -> Series {
     let t = r.records.iter().map(|x| x.time).collect();
     let y = r.records.iter().map(f).collect();
-    Series::new(r.spec.config.name(), t, y).with_color(color(r.spec.config)).with_style(style(r.spec.config))
+    Series::new(r.spec.config.name(), t, y)
+        .with_color(color(r.spec.config))
+        .with_style(style(r.spec.config))
 }
 
 fn reference(r: &RunResult, f: impl Fn(&Record) -> f64) -> Series {
     let t = r.records.iter().map(|x| x.time).collect();
     let y = r.records.iter().map(f).collect();
-    Series::new("reference", t, y).with_color(REF_COLOR).with_style(LineStyle::Dashed)
+    Series::new("reference", t, y)
+        .with_color(REF_COLOR)
+        .with_style(LineStyle::Dashed)
 }
 
 fn find(results: &[RunResult], sc: ScenarioKind, c: Config) -> Option<&RunResult> {
@@ -52,12 +56,17 @@ fn find(results: &[RunResult], sc: ScenarioKind, c: Config) -> Option<&RunResult
 
 /// The longest run of a scenario (for the reference curve).
 fn longest(results: &[RunResult], sc: ScenarioKind) -> Option<&RunResult> {
-    results.iter().filter(|r| r.spec.scenario == sc).max_by_key(|r| r.records.len())
+    results
+        .iter()
+        .filter(|r| r.spec.scenario == sc)
+        .max_by_key(|r| r.records.len())
 }
 
 /// Fig. 6: states of the step test.
 fn fig6(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
-    let Some(refr) = longest(results, ScenarioKind::Step) else { return Ok(()) };
+    let Some(refr) = longest(results, ScenarioKind::Step) else {
+        return Ok(());
+    };
     let mut fig = Figure::new("Step test: position and attitude (cf. paper Fig. 6)", 2, 3);
     let names = ["pE [m]", "pN [m]", "pU [m]"];
     for i in 0..3 {
@@ -89,24 +98,46 @@ fn fig6(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
 
 /// Fig. 7: accelerations of the adaptive step test.
 fn fig7(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
-    let Some(r) = find(results, ScenarioKind::Step, Config::UamAdaptive) else { return Ok(()) };
-    let mut fig = Figure::new("Step test, uam-adaptive: acceleration commands vs truth (cf. paper Fig. 7)", 2, 3);
-    let names = ["Ṗ [rad/s²]", "Q̇ [rad/s²]", "Ṙ [rad/s²]", "a^P_x [m/s²]", "a^P_y [m/s²]", "a^P_z [m/s²]"];
+    let Some(r) = find(results, ScenarioKind::Step, Config::UamAdaptive) else {
+        return Ok(());
+    };
+    let mut fig = Figure::new(
+        "Step test, uam-adaptive: acceleration commands vs truth (cf. paper Fig. 7)",
+        2,
+        3,
+    );
+    let names = [
+        "Ṗ [rad/s²]",
+        "Q̇ [rad/s²]",
+        "Ṙ [rad/s²]",
+        "a^P_x [m/s²]",
+        "a^P_y [m/s²]",
+        "a^P_z [m/s²]",
+    ];
     // Command index in Acc = [Ṗ, Q̇, Ṙ, a_x, a_z]; a_y has no command.
     let cmd_idx = [Some(0), Some(1), Some(2), Some(3), None, Some(4)];
     let t: Vec<f64> = r.records.iter().map(|x| x.time).collect();
     for k in 0..6 {
-        let truth = Series::new("true", t.clone(), r.records.iter().map(|x| x.truth.acc[k]).collect()).with_color([0, 114, 178]);
+        let truth = Series::new("true", t.clone(), r.records.iter().map(|x| x.truth.acc[k]).collect())
+            .with_color([0, 114, 178]);
         let mut p = Panel::new(names[k], "t [s]", names[k]).with_series(truth);
         if let Some(j) = cmd_idx[k] {
             p = p.with_series(
-                Series::new("filtered measurement", t.clone(), r.records.iter().map(|x| x.ctrl.acc_filtered[j]).collect())
-                    .with_color([0, 158, 115]),
+                Series::new(
+                    "filtered measurement",
+                    t.clone(),
+                    r.records.iter().map(|x| x.ctrl.acc_filtered[j]).collect(),
+                )
+                .with_color([0, 158, 115]),
             );
             p = p.with_series(
-                Series::new("command", t.clone(), r.records.iter().map(|x| x.ctrl.acc_cmd[j]).collect())
-                    .with_color(REF_COLOR)
-                    .with_style(LineStyle::Dashed),
+                Series::new(
+                    "command",
+                    t.clone(),
+                    r.records.iter().map(|x| x.ctrl.acc_cmd[j]).collect(),
+                )
+                .with_color(REF_COLOR)
+                .with_style(LineStyle::Dashed),
             );
         }
         fig = fig.with_panel(p);
@@ -132,7 +163,13 @@ fn fig8(r: &RunResult, path: &Path) -> Result<(), PlotError> {
                 let y = r
                     .records
                     .iter()
-                    .map(|x| if side == 0 { x.ctrl.g_inv_hat[(i, j)] } else { x.truth.g_inv[(i, j)] })
+                    .map(|x| {
+                        if side == 0 {
+                            x.ctrl.g_inv_hat[(i, j)]
+                        } else {
+                            x.truth.g_inv[(i, j)]
+                        }
+                    })
                     .collect();
                 p = p.with_series(Series::new(format!("G⁻¹{}{}", i + 1, j + 1), t.clone(), y));
             }
@@ -145,7 +182,9 @@ fn fig8(r: &RunResult, path: &Path) -> Result<(), PlotError> {
 
 /// Figs. 9 and 10: helix trajectories.
 fn fig9_10(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
-    let Some(refr) = longest(results, ScenarioKind::Helix) else { return Ok(()) };
+    let Some(refr) = longest(results, ScenarioKind::Helix) else {
+        return Ok(());
+    };
     // Isometric projection of ENU: x' = (E − N)·cos30°, y' = U + (E + N)·sin30°.
     let (c30, s30) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
     let iso = |p: [f64; 3]| ((p[0] - p[1]) * c30, p[2] + (p[0] + p[1]) * s30);
@@ -163,15 +202,35 @@ fn fig9_10(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
     p3.equal_aspect = true;
     let mut side = Panel::new("side view", "pE [m]", "pU [m]");
     p3 = p3.with_series(traj(refr, "reference", &|x| iso(x.reference.p_enu), true));
-    side = side.with_series(traj(refr, "reference", &|x| (x.reference.p_enu[0], x.reference.p_enu[2]), true));
+    side = side.with_series(traj(
+        refr,
+        "reference",
+        &|x| (x.reference.p_enu[0], x.reference.p_enu[2]),
+        true,
+    ));
     let mut top = Panel::new("top view", "pE [m]", "pN [m]");
     top.equal_aspect = true;
-    top = top.with_series(traj(refr, "reference", &|x| (x.reference.p_enu[0], x.reference.p_enu[1]), true));
+    top = top.with_series(traj(
+        refr,
+        "reference",
+        &|x| (x.reference.p_enu[0], x.reference.p_enu[1]),
+        true,
+    ));
     for c in Config::ALL {
         if let Some(r) = find(results, ScenarioKind::Helix, c) {
             p3 = p3.with_series(traj(r, c.name(), &|x| iso(x.truth.position), false));
-            side = side.with_series(traj(r, c.name(), &|x| (x.truth.position[0], x.truth.position[2]), false));
-            top = top.with_series(traj(r, c.name(), &|x| (x.truth.position[0], x.truth.position[1]), false));
+            side = side.with_series(traj(
+                r,
+                c.name(),
+                &|x| (x.truth.position[0], x.truth.position[2]),
+                false,
+            ));
+            top = top.with_series(traj(
+                r,
+                c.name(),
+                &|x| (x.truth.position[0], x.truth.position[1]),
+                false,
+            ));
         }
     }
     fig = fig.with_panel(p3).with_panel(side);
@@ -183,7 +242,11 @@ fn fig9_10(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
 
 /// Fig. 11: helix attitude errors.
 fn fig11(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
-    let mut fig = Figure::new("Helix: attitude errors φ − φ_cmd, θ − θ_cmd, ψ − ψ_cmd (cf. paper Fig. 11)", 3, 1);
+    let mut fig = Figure::new(
+        "Helix: attitude errors φ − φ_cmd, θ − θ_cmd, ψ − ψ_cmd (cf. paper Fig. 11)",
+        3,
+        1,
+    );
     let names = ["roll error [°]", "pitch error [°]", "yaw error [°]"];
     for (i, name) in names.iter().enumerate() {
         let mut p = Panel::new(*name, "t [s]", *name);

@@ -82,11 +82,24 @@ pub struct RunSpec {
     pub kf: KfChoice,
     /// Sensor noise on (paper §5) or off.
     pub noise: bool,
+    /// Controller parameters before the configuration's law settings are applied.
+    pub controller_base: ControllerParams,
+    /// Plant parameters before the configuration's arm/payload/noise settings are applied.
+    pub plant_base: PlantParams,
 }
 
 impl RunSpec {
     pub fn new(scenario: ScenarioKind, config: Config) -> Self {
-        RunSpec { scenario, config, seed: 1, adaptation_start: None, kf: KfChoice::Default, noise: true }
+        RunSpec {
+            scenario,
+            config,
+            seed: 1,
+            adaptation_start: None,
+            kf: KfChoice::Default,
+            noise: true,
+            controller_base: ControllerParams::default(),
+            plant_base: PlantParams::default(),
+        }
     }
 
     /// The adaptation start actually used.
@@ -108,7 +121,11 @@ impl RunSpec {
 
     /// Plant parameters for this configuration.
     pub fn plant_params(&self) -> PlantParams {
-        let mut p = if self.config.has_arm() { PlantParams::default() } else { PlantParams::uav_only() };
+        let mut p = self.plant_base;
+        if !self.config.has_arm() {
+            p.arm.attached = false;
+            p.payload.attached = false;
+        }
         p.sensors.noise_enabled = self.noise;
         p.sensors.seed = self.seed;
         p
@@ -117,7 +134,7 @@ impl RunSpec {
     /// Controller parameters for this configuration: the same gains for all
     /// three (tuned on `uav-fixed`), only the law differs.
     pub fn controller_params(&self) -> ControllerParams {
-        let mut c = ControllerParams::default();
+        let mut c = self.controller_base;
         match self.config {
             Config::UavFixed | Config::UamFixed => c.adaptation.law = LawKind::Fixed,
             Config::UamAdaptive => {
@@ -213,7 +230,13 @@ impl std::error::Error for RunError {}
 
 /// Controller inputs from the scenario sample.
 pub fn reference_of(s: &ScenarioSample) -> Reference {
-    Reference { p_enu: s.p_enu, theta: s.theta, psi: s.psi, v_enu_ff: s.v_enu, a_enu_ff: s.a_enu }
+    Reference {
+        p_enu: s.p_enu,
+        theta: s.theta,
+        psi: s.psi,
+        v_enu_ff: s.v_enu,
+        a_enu_ff: s.a_enu,
+    }
 }
 
 /// Controller measurements from the plant's sensors.
@@ -263,7 +286,13 @@ pub fn run(spec: &RunSpec) -> Result<RunResult, RunError> {
         let t = k as f64 * dt;
         let s = sc.sample(t);
         let out = ctrl.step(&reference_of(&s), &measurements_of(plant.sensors()));
-        let rec = Record { time: t, reference: s, sensors: *plant.sensors(), truth: TruthRow::of(&plant), ctrl: out };
+        let rec = Record {
+            time: t,
+            reference: s,
+            sensors: *plant.sensors(),
+            truth: TruthRow::of(&plant),
+            ctrl: out,
+        };
         records.push(rec);
         if let Some(reason) = check_loss(&mut monitor, &rec) {
             lost = Some((t, reason));
@@ -290,12 +319,22 @@ pub fn run(spec: &RunSpec) -> Result<RunResult, RunError> {
         }
     }
     let summary = summarise(spec, &records, lost);
-    Ok(RunResult { spec: *spec, records, summary })
+    Ok(RunResult {
+        spec: *spec,
+        records,
+        summary,
+    })
 }
 
 /// Loss-of-control rule on one row.
 pub fn check_loss(m: &mut LossMonitor, r: &Record) -> Option<LossReason> {
-    m.check(r.time, position_error(r), r.truth.euler, r.reference.theta, r.reference.psi)
+    m.check(
+        r.time,
+        position_error(r),
+        r.truth.euler,
+        r.reference.theta,
+        r.reference.psi,
+    )
 }
 
 /// truth − reference position [m].

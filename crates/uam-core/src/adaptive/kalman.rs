@@ -12,7 +12,7 @@
 //!   update is `O(16²)`: `P ← P − (Ph)(Ph)ᵀ/s` (symmetric by construction),
 //!   then an explicit symmetrisation. Every weight is clamped to its range
 //!   after every scalar update.
-//! * Ranges: [`SignClass::NonNegative`] → `[0, bound]` for weights of
+//! * Ranges: [`SignClass::NonNegative`] → `[min_weight, bound]` (paper: `[0, 10]`) for weights of
 //!   elements that keep their sign, [`SignClass::Signed`] → `[−bound, bound]`.
 //! * Safeguards (documented, parameters): the covariance diagonal is capped at
 //!   `p_max` by a congruence scaling (keeps P PSD while unexcited); a
@@ -65,12 +65,16 @@ pub const DEFAULT_SIGN_CLASS: [SignClass; N_WEIGHTS] = {
 pub enum KfPreset {
     /// SPEC "what worked": U normalised by `ω_hover² ≈ 2.5e5`, 10 Hz updates on
     /// 0.1 s increments of the 0.7 s-filtered signals, `Q = 1e-4·I`,
-    /// `R = 1e-5·I`, `P0 = I`.
+    /// `R = 1e-5·I`, `P0 = I`; plus a floor `min_weight = 0.3` on the
+    /// sign-definite weights (our model's true/initial ratios of those
+    /// elements stay ≥ 0.5 along the Pose 1 ↔ Pose 2 path with and without the 1 kg
+    /// object; with the floor, the helix's pitch peak during the first arm
+    /// extension drops from 17–35° to 5–17° on the multibody plant).
     Normalised,
     /// The paper's values: raw U in (rad/s)², an update every sample on
-    /// one-sample increments, `Q = (1e-9)²·I`, `R = 0.9²·I`. `P0` is not in the
-    /// paper; `P0 = I` (weights start at 1 with a 1σ uncertainty of 1, i.e.
-    /// ±100 % of G_ini⁻¹).
+    /// one-sample increments, `Q = (1e-9)²·I`, `R = 0.9²·I`, ranges `[0, 10]`
+    /// and `[−10, 10]`. `P0` is not in the paper; `P0 = I` (weights start at 1
+    /// with a 1σ uncertainty of 1, i.e. ±100 % of G_ini⁻¹).
     Paper,
 }
 
@@ -78,11 +82,11 @@ pub enum KfPreset {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct KalmanParams {
-    /// Time constant of the law's two low-pass filters (U and Acc) [s] (paper: 0.7 s).
+    /// Time constant of the law's two low-pass filters (U and Acc) \[s\] (paper: 0.7 s).
     pub filter_tau: f64,
     /// ΔU and the regressor are divided by this [(rad/s)²]; 1 = raw (paper).
     pub u_scale: f64,
-    /// Update period = increment interval [s]; 0 = every sample (paper).
+    /// Update period = increment interval \[s\]; 0 = every sample (paper).
     pub update_period: f64,
     /// Process noise variance per update and weight (eq. 22).
     pub q: f64,
@@ -94,6 +98,10 @@ pub struct KalmanParams {
     pub k0: f64,
     /// Magnitude bound of every weight (paper: 10).
     pub bound: f64,
+    /// Lower bound of the `NonNegative` weights (paper: 0). A floor > 0 keeps
+    /// every sign-definite element of Ĝ⁻¹ at least this fraction of its
+    /// G_ini⁻¹ value (estimates bounded around their initial values).
+    pub min_weight: f64,
     /// Per-weight sign class, state order.
     pub sign_class: [SignClass; N_WEIGHTS],
     /// Skip an update when `‖ΔAcc‖₂ < min_excitation` (mixed rad/s², m/s²); 0 = off.
@@ -124,6 +132,7 @@ impl KalmanParams {
             p0: 1.0,
             k0: 1.0,
             bound: 10.0,
+            min_weight: 0.3,
             sign_class: DEFAULT_SIGN_CLASS,
             min_excitation: 0.0,
             skip_on_saturation: false,
@@ -136,6 +145,7 @@ impl KalmanParams {
                 update_period: 0.0,
                 q: 1e-18,
                 r: 0.81,
+                min_weight: 0.0,
                 ..common
             },
         }
@@ -144,7 +154,7 @@ impl KalmanParams {
     /// Lower and upper bound of each weight.
     pub fn bounds(&self) -> ([f64; N_WEIGHTS], [f64; N_WEIGHTS]) {
         let lo: [f64; N_WEIGHTS] = core::array::from_fn(|i| match self.sign_class[i] {
-            SignClass::NonNegative => 0.0,
+            SignClass::NonNegative => self.min_weight,
             SignClass::Signed => -self.bound,
         });
         (lo, [self.bound; N_WEIGHTS])
@@ -158,6 +168,13 @@ impl KalmanParams {
         positive("adaptation.kalman.r", self.r)?;
         positive("adaptation.kalman.p0", self.p0)?;
         positive("adaptation.kalman.bound", self.bound)?;
+        non_negative("adaptation.kalman.min_weight", self.min_weight)?;
+        if self.min_weight >= self.bound {
+            return Err(ParamError {
+                field: "adaptation.kalman.min_weight",
+                reason: "must be < bound",
+            });
+        }
         finite("adaptation.kalman.k0", self.k0)?;
         let (lo, hi) = self.bounds();
         if lo.iter().zip(&hi).any(|(&l, &h)| self.k0 < l || self.k0 > h) {
@@ -202,7 +219,7 @@ pub struct KalmanLaw {
 }
 
 impl KalmanLaw {
-    /// A law for `G_ini⁻¹` sampled every `sample_period` [s].
+    /// A law for `G_ini⁻¹` sampled every `sample_period` \[s\].
     pub fn new(params: &KalmanParams, g_ini_inv: Matrix5, sample_period: f64) -> Result<Self, ParamError> {
         params.validate()?;
         positive("sample_period", sample_period)?;
@@ -549,10 +566,17 @@ mod tests {
     fn clamping_and_sign_classes() {
         let p = KalmanParams::preset(KfPreset::Normalised);
         // K12 is NonNegative by default: with a true value of −1.5 it must sit
-        // at (or, between updates, just above) 0, never below (checked every sample).
+        // at (or, between updates, just above) its floor, never below (checked every sample).
         let mut k = k_true();
         k[K12] = -1.5;
         let kh = run(&p, &k, 60.0, 0.0, 0.0);
+        assert!(
+            (p.min_weight..p.min_weight + 0.1).contains(&kh[K12]),
+            "K12 = {}",
+            kh[K12]
+        );
+        let p0 = KalmanParams { min_weight: 0.0, ..p };
+        let kh = run(&p0, &k, 60.0, 0.0, 0.0);
         assert!((0.0..0.1).contains(&kh[K12]), "K12 = {}", kh[K12]);
         // Signed K13/K21 follow their negative true values.
         assert!(kh[K13] < -1.0 && kh[K21] < -1.0, "{kh:?}");
@@ -572,8 +596,10 @@ mod tests {
         let (lo, hi) = p.bounds();
         assert_eq!(
             (lo[K11], lo[K13], lo[K21], lo[K22], lo[K55]),
-            (0.0, -10.0, -10.0, -10.0, 0.0)
+            (0.3, -10.0, -10.0, -10.0, 0.3)
         );
+        let (lo, _) = KalmanParams::preset(KfPreset::Paper).bounds();
+        assert_eq!((lo[K11], lo[K13], lo[K55]), (0.0, -10.0, 0.0));
         assert!(hi.iter().all(|&h| h == 10.0));
     }
 

@@ -76,7 +76,7 @@ pub fn g_inv_hat(k: &[f64; N_WEIGHTS], g_ini_inv: &Matrix5) -> Matrix5 {
 }
 
 /// One row of the measurement model (eq. 23) as a sparse regressor:
-/// `ΔU_i = Σ_m val[m]·K̂[idx[m]]` with `val = G_ini⁻¹[i][j]·ΔAcc_j` (times `scale`).
+/// `ΔU_i = Σ_m val\[m\]·K̂[idx\[m\]]` with `val = G_ini⁻¹[i][j]·ΔAcc_j` (times `scale`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SparseRow {
     pub idx: [usize; 5],
@@ -152,7 +152,10 @@ pub struct LawStatus {
     pub at_bound: bool,
 }
 
-/// An estimator of `Ĝ⁻¹`.
+/// An estimator of `Ĝ⁻¹`. A law gets whole [`LawSample`]s (raw and
+/// INDI-filtered signals, gap and saturation information) rather than
+/// pre-filtered U and Acc, so that each law owns its filtering (the Kalman
+/// law's 0.7 s filters are its parameters).
 pub trait EffectivenessLaw {
     /// Back to the initial estimate.
     fn reset(&mut self);

@@ -67,21 +67,21 @@ pub fn euler_rate_matrix_dot_times(phi: f64, theta: f64, eta_dot: &Vector3<f64>)
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PositionLoopParams {
-    /// [1/s²] (SPEC starting point 2).
+    /// [1/s²]. Default 3 (SPEC starting point 2; retuned on `uav-fixed`, see README).
     pub kp: [f64; 3],
-    /// [1/s³] (0.4).
+    /// [1/s³]. Default 0.6 (SPEC 0.4).
     pub ki: [f64; 3],
-    /// [1/s] (2.5).
+    /// [1/s]. Default 3 (SPEC 2.5).
     pub kd: [f64; 3],
     /// Clamp of each integral contribution [m/s²].
     pub i_limit: [f64; 3],
-    /// Integrate only while |e| ≤ band [m]; 0 = always.
+    /// Integrate only while |e| ≤ band \[m\]; 0 = always.
     pub integration_band: f64,
     /// Limit of each PID acceleration demand, before gravity compensation [m/s²].
     pub accel_limit: [f64; 3],
     /// Lower limit of the C-frame z specific force used for the roll command [m/s²].
     pub min_specific_force_z: f64,
-    /// Roll command limit [rad].
+    /// Roll command limit \[rad\].
     pub max_roll: f64,
     /// Gravity magnitude used for compensation [m/s²].
     pub gravity: f64,
@@ -90,14 +90,14 @@ pub struct PositionLoopParams {
 impl Default for PositionLoopParams {
     fn default() -> Self {
         PositionLoopParams {
-            kp: [2.0; 3],
-            ki: [0.4; 3],
-            kd: [2.5; 3],
+            kp: [3.0; 3],
+            ki: [0.6; 3],
+            kd: [3.0; 3],
             i_limit: [2.0; 3],
             integration_band: 0.5,
             accel_limit: [6.0; 3],
             min_specific_force_z: 1.0,
-            max_roll: 35f64.to_radians(),
+            max_roll: 35.0 * core::f64::consts::PI / 180.0,
             gravity: crate::math::G0,
         }
     }
@@ -127,7 +127,7 @@ pub struct AttitudeLoopParams {
     pub kd: [f64; 3],
     /// Clamp of each integral contribution [rad/s²].
     pub i_limit: [f64; 3],
-    /// Integrate only while |e| ≤ band [rad]; 0 = always.
+    /// Integrate only while |e| ≤ band \[rad\]; 0 = always.
     pub integration_band: f64,
     /// Limit of each body angular-acceleration command [rad/s²].
     pub accel_limit: [f64; 3],
@@ -164,7 +164,7 @@ impl AttitudeLoopParams {
 /// Inputs of the position loop, world frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PositionInput {
-    /// `p_ref − p` [m].
+    /// `p_ref − p` \[m\].
     pub error: Vector3<f64>,
     /// `v_ref − v` [m/s] (`v_ref = 0` without feed-forward).
     pub velocity_error: Vector3<f64>,
@@ -181,7 +181,7 @@ pub struct PositionOutput {
     pub ax_cmd: f64,
     /// Specific-force command along body z [m/s²].
     pub az_cmd: f64,
-    /// Roll command [rad].
+    /// Roll command \[rad\].
     pub phi_cmd: f64,
     /// Per axis: the demand was limited (for the y axis: or the roll command was).
     pub saturated: [bool; 3],
@@ -344,14 +344,14 @@ mod tests {
             };
             let o = position_loop(&p, &mut pid, &inp, 0.002, free());
             assert!(
-                (o.phi_cmd - (-libm::atan2(2.0, 9.81))).abs() < 1e-9,
+                (o.phi_cmd - (-libm::atan2(p.kp[1], 9.81))).abs() < 1e-9,
                 "ψ = {psi}: φ_cmd = {}",
                 o.phi_cmd
             );
             // Forward error → positive a_x.
             let fwd = rotation_from_euler(0.0, 0.0, psi) * Vector3::x();
             let o = position_loop(&p, &mut pid, &PositionInput { error: fwd, ..inp }, 0.002, free());
-            assert!((o.ax_cmd - 2.0).abs() < 1e-9);
+            assert!((o.ax_cmd - p.kp[0]).abs() < 1e-9);
         }
         // The roll command does not depend on the current roll (C frame).
         let mut pid = [PidState::default(); 3];

@@ -4,7 +4,7 @@
 //! `y_k = a·y_{k−1} + (1 − a)·x_k`, `a = exp(−T/τ)`. The first sample
 //! initialises the state (`y_0 = x_0`), so a filter started on a constant
 //! signal has no transient. The INDI synchronisation rule (paper §4.1,
-//! [22,25]) is met by giving U0 and Acc two instances with the same `τ`.
+//! refs. 22, 25) is met by giving U0 and Acc two instances with the same `τ`.
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -29,7 +29,7 @@ pub struct LowPass<const N: usize> {
 }
 
 impl<const N: usize> LowPass<N> {
-    /// A filter with time constant `tau` [s] sampled every `sample_period` [s].
+    /// A filter with time constant `tau` \[s\] sampled every `sample_period` \[s\].
     pub fn new(sample_period: f64, tau: f64) -> Self {
         LowPass {
             a: lpf_pole(sample_period, tau),

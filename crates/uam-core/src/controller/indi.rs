@@ -36,7 +36,7 @@ pub struct Indi {
 }
 
 impl Indi {
-    /// Both filters with time constant `tau` [s], sampled every `sample_period` [s].
+    /// Both filters with time constant `tau` \[s\], sampled every `sample_period` \[s\].
     pub fn new(sample_period: f64, tau: f64) -> Self {
         Indi {
             acc_filter: LowPass::new(sample_period, tau),

@@ -11,6 +11,13 @@
 //! (σ_Ṗ ≈ √2·0.01/T ≈ 7 rad/s² before the 0.1 s filter) and is a common IMU
 //! rate; any other period works (all filters are exactly discretised).
 //!
+//! **Anti-windup** (see [`pid`]): integral band (position 0.5 m, attitude
+//! 0.35 rad), conditional integration while the previous sample saturated
+//! (actuators via eq. 9, the position loop's acceleration/roll limits, the
+//! attitude loop's acceleration limit) and a clamp on each integral. A 2 m
+//! step overshoots ≈ 5 cm on the bare UAV (≈ 39 cm without the band).
+//! An optional rate-limit prefilter ([`shaping`]) is off by default.
+//!
 //! **Invalid input** (NaN/inf anywhere in the reference or the measurements):
 //! the last valid output is held, [`Health::invalid_input`] is set, and the
 //! filters, integrators, differentiator and adaptive law are left untouched
@@ -54,7 +61,7 @@ pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.002;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct IndiParams {
-    /// Time constant of the (same) low-pass on Acc and U0 [s] (paper: 0.1 s).
+    /// Time constant of the (same) low-pass on Acc and U0 \[s\] (paper: 0.1 s).
     pub filter_tau: f64,
 }
 
@@ -70,7 +77,7 @@ impl Default for IndiParams {
 pub struct AdaptationParams {
     /// Which law: `Fixed` (traditional INDI) or `Kalman`.
     pub law: LawKind,
-    /// Controller-internal time at which adaptation starts [s] (paper step test: 2 s).
+    /// Controller-internal time at which adaptation starts \[s\] (paper step test: 2 s).
     pub start_time: f64,
     /// Kalman-law parameters (used when `law = Kalman`).
     pub kalman: KalmanParams,
@@ -90,14 +97,18 @@ impl Default for AdaptationParams {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ControllerParams {
-    /// Sample period T [s] (500 Hz by default).
+    /// Sample period T \[s\] (500 Hz by default).
     pub sample_period: f64,
     /// The UAV (no arm): G_ini and the actuator ranges.
     pub vehicle: VehicleParams,
     pub position: PositionLoopParams,
     pub attitude: AttitudeLoopParams,
     pub indi: IndiParams,
-    /// Use the reference velocity (D term) and acceleration feed-forward. Off = paper's setup.
+    /// D term on `v_ref − v` with `v_ref = Reference::v_enu_ff` (on): the paper's
+    /// PID on the error derivative, minus the impulse a position step would give
+    /// it. Off: `v_ref = 0` (pure velocity damping, lags ramps by `kd·v/kp`).
+    pub velocity_reference: bool,
+    /// Acceleration feed-forward: add `Reference::a_enu_ff` (off = paper's setup).
     pub feed_forward: bool,
     /// Optional reference prefilter for steps (off = paper's setup).
     pub shaping: ReferenceShaping,
@@ -112,6 +123,7 @@ impl Default for ControllerParams {
             position: PositionLoopParams::default(),
             attitude: AttitudeLoopParams::default(),
             indi: IndiParams::default(),
+            velocity_reference: true,
             feed_forward: false,
             shaping: ReferenceShaping::default(),
             adaptation: AdaptationParams::default(),
@@ -175,15 +187,17 @@ impl ControllerParams {
     }
 }
 
-/// What to track (SPEC §5). `v_enu_ff`, `a_enu_ff` are used only with
-/// [`ControllerParams::feed_forward`].
+/// What to track (SPEC §5). `v_enu_ff` is the D-term reference (with
+/// [`ControllerParams::velocity_reference`], default on), `a_enu_ff` a
+/// feed-forward (with [`ControllerParams::feed_forward`], default off).
+/// For steps both are zero.
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct Reference {
-    /// Position (E, N, U) [m].
+    /// Position (E, N, U) \[m\].
     pub p_enu: [f64; 3],
-    /// Pitch command θ [rad] (negative = nose up).
+    /// Pitch command θ \[rad\] (negative = nose up).
     pub theta: f64,
-    /// Yaw command ψ [rad] (any value; the error is wrapped).
+    /// Yaw command ψ \[rad\] (any value; the error is wrapped).
     pub psi: f64,
     /// Reference velocity [m/s].
     pub v_enu_ff: [f64; 3],
@@ -203,11 +217,11 @@ impl Reference {
 /// One sample of sensor data (SPEC §2, §3.4).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct Measurements {
-    /// UAV CoM position (E, N, U) [m].
+    /// UAV CoM position (E, N, U) \[m\].
     pub position_enu: [f64; 3],
     /// UAV CoM velocity (E, N, U) [m/s].
     pub velocity_enu: [f64; 3],
-    /// (φ, θ, ψ), ZYX [rad].
+    /// (φ, θ, ψ), ZYX \[rad\].
     pub euler: [f64; 3],
     /// Body rates (P, Q, R) [rad/s].
     pub gyro: [f64; 3],
@@ -298,9 +312,9 @@ pub struct ControllerOutput {
     pub u0: Vector5,
     /// `U = U0 + ΔU` (eq. 19) before eq. (9)'s saturation.
     pub u_cmd: Vector5,
-    /// Roll command from the position loop [rad].
+    /// Roll command from the position loop \[rad\].
     pub phi_cmd: f64,
-    /// Pitch and yaw commands after the optional prefilter [rad].
+    /// Pitch and yaw commands after the optional prefilter \[rad\].
     pub theta_cmd: f64,
     pub psi_cmd: f64,
     /// Weights in state order `[K11 K12 K13 K14 K15 K21 K22 K23 K24 K25 K34 K35 K44 K52 K54 K55]`.
@@ -308,7 +322,7 @@ pub struct ControllerOutput {
     /// `Ĝ⁻¹` used for this command (eq. 21).
     pub g_inv_hat: Matrix5,
     pub health: Health,
-    /// Controller time of this sample [s].
+    /// Controller time of this sample \[s\].
     pub time: f64,
 }
 
@@ -413,7 +427,7 @@ impl Controller {
         self.last.g_inv_hat = self.law.g_inv();
     }
 
-    /// Controller time: samples processed × sample period [s].
+    /// Controller time: samples processed × sample period \[s\].
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.params.sample_period
     }
@@ -473,22 +487,21 @@ impl Controller {
         let mut indi = self.indi;
         let fb = indi.feedback(&gyro, &accel, &u_meas, elapsed as f64 * t_s);
 
-        // Reference (optional prefilter and feed-forward).
+        // Reference (optional prefilter, velocity reference and feed-forward).
         let p_ref = Vector3::from(reference.p_enu);
-        let ff = self.params.feed_forward;
         let mut shaper = self.shaper;
         let (p_cmd, theta_cmd, psi_cmd, v_ref) = if self.params.shaping.enabled {
             let s = shaper.update(&self.params.shaping, &p_ref, reference.theta, reference.psi, t_s);
             (s.p, s.theta, s.psi, s.v)
         } else {
-            let v = if ff {
+            let v = if self.params.velocity_reference {
                 Vector3::from(reference.v_enu_ff)
             } else {
                 Vector3::zeros()
             };
             (p_ref, reference.theta, reference.psi, v)
         };
-        let a_ff = if ff {
+        let a_ff = if self.params.feed_forward {
             Vector3::from(reference.a_enu_ff)
         } else {
             Vector3::zeros()

@@ -1,8 +1,9 @@
 //! Optional reference prefilter for steps (SPEC §4.1 step 6): a rate limit
 //! on the position (straight line, speed ≤ `max_speed`), the pitch and the
 //! (wrapped) yaw command. Off by default (the paper feeds raw steps).
-//! When on, the shaped reference's velocity is the D-term reference, so a
-//! moving shaped set-point is not fought by the velocity damping.
+//! When on, the shaped reference's velocity replaces `v_enu_ff` as the
+//! D-term reference, so the moving shaped set-point is not fought by the
+//! velocity damping.
 
 use super::clampf;
 use crate::math::wrap_pi;

@@ -10,5 +10,6 @@
 pub mod effectiveness;
 pub mod metrics;
 pub mod output;
+pub mod paper;
 pub mod plots;
 pub mod runner;

@@ -135,15 +135,7 @@ fn real_main(cli: Cli) -> Result<(), String> {
         }
         Command::Paper { seed, out } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
-            let mut specs = Vec::new();
-            for sc in [ScenarioKind::Step, ScenarioKind::Helix] {
-                for c in Config::ALL {
-                    let mut s = RunSpec::new(sc, c);
-                    s.seed = seed;
-                    specs.push(s);
-                }
-            }
-            let results = run_parallel(&specs)?;
+            let results = run_parallel(&uam::paper::main_specs(seed))?;
             for r in &results {
                 write_run(&out, r)?;
             }
@@ -152,7 +144,20 @@ fn real_main(cli: Cli) -> Result<(), String> {
             };
             write_summary(&out.join("summary.json"), &summary).map_err(|e| e.to_string())?;
             uam::plots::draw_all(&results, &out).map_err(|e| format!("plotting: {e}"))?;
+            println!("## The paper's comparison (seed {seed})\n");
             print!("{}", markdown_table(&summary));
+
+            let specs = uam::paper::supplementary_specs();
+            let sup = run_parallel(&specs)?;
+            let sup_summary = Summary {
+                runs: sup.into_iter().map(|r| r.summary).collect(),
+            };
+            let sup_dir = out.join("supplementary");
+            std::fs::create_dir_all(&sup_dir).map_err(|e| format!("creating {}: {e}", sup_dir.display()))?;
+            write_summary(&sup_dir.join("summary.json"), &sup_summary).map_err(|e| e.to_string())?;
+            println!("\n## Supplementary uam-adaptive runs (robustness; the paper's raw KF values)\n");
+            print!("{}", uam::paper::supplementary_table(&specs, &sup_summary));
+            println!("\nWritten to {}", out.display());
             Ok(())
         }
         Command::Effectiveness => {

@@ -3,12 +3,11 @@
 //! **Loss of control** (SPEC §5), checked after every controller step on the
 //! plant's truth: |φ| > 60°, |θ − θ_cmd| > 60°, |wrap(ψ − ψ_cmd)| > 60°,
 //! ‖p − p_ref‖ > 5 m, or any NaN in the truth. The run stops there and the
-//! time is reported. One refinement: the step test *commands* a 90° yaw step,
-//! so right after a step in θ_cmd or ψ_cmd the error exceeds 60° by
-//! definition; the pitch and yaw criteria therefore count only once they have
-//! held continuously for [`ANGLE_PERSISTENCE`] (a healthy vehicle turns 90°
-//! in well under that), and the reported time is when the rule fires. Roll,
-//! position and NaN count at once.
+//! time is reported. One refinement: the step test *commands* a −45° pitch
+//! and a 90° yaw step, so right after a step in θ_cmd or ψ_cmd the error
+//! exceeds 60° by definition. For [`STEP_GRACE`] after a command jump
+//! (more than [`STEP_JUMP`] in one sample) that axis's criterion is
+//! suspended; otherwise every criterion counts at once.
 //!
 //! **Errors** are truth − reference over the whole run (until loss of control):
 //! position per ENU axis; attitude as (φ − φ_cmd, θ − θ_cmd, wrap(ψ − ψ_cmd)),
@@ -29,8 +28,11 @@ use uam_core::math::wrap_pi;
 pub const MAX_ANGLE_ERR: f64 = 60.0 * std::f64::consts::PI / 180.0;
 pub const MAX_POS_ERR: f64 = 5.0;
 
-/// How long a pitch or yaw error above the threshold must persist [s].
-pub const ANGLE_PERSISTENCE: f64 = 1.5;
+/// Grace period after a step in θ_cmd or ψ_cmd [s] (a healthy vehicle turns
+/// 90° in about 1 s).
+pub const STEP_GRACE: f64 = 1.5;
+/// A command change larger than this in one sample is a step [rad].
+pub const STEP_JUMP: f64 = 0.05;
 
 /// Why control was lost.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -65,8 +67,9 @@ pub fn loss_of_control(pos_err: [f64; 3], euler: [f64; 3], theta_cmd: f64, psi_c
 /// The loss-of-control rule over time (module docs).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LossMonitor {
-    pitch_since: Option<f64>,
-    yaw_since: Option<f64>,
+    last_cmd: Option<(f64, f64)>,
+    pitch_grace_until: f64,
+    yaw_grace_until: f64,
 }
 
 impl LossMonitor {
@@ -79,31 +82,28 @@ impl LossMonitor {
         theta_cmd: f64,
         psi_cmd: f64,
     ) -> Option<LossReason> {
-        let reason = loss_of_control(pos_err, euler, theta_cmd, psi_cmd);
-        let persist = |since: &mut Option<f64>, on: bool| -> bool {
-            if !on {
-                *since = None;
-                return false;
+        if let Some((th, ps)) = self.last_cmd {
+            if (theta_cmd - th).abs() > STEP_JUMP {
+                self.pitch_grace_until = t + STEP_GRACE;
             }
-            let t0 = *since.get_or_insert(t);
-            t - t0 >= ANGLE_PERSISTENCE - 1e-9
-        };
-        let pitch = persist(&mut self.pitch_since, (euler[1] - theta_cmd).abs() > MAX_ANGLE_ERR);
-        let yaw = persist(&mut self.yaw_since, wrap_pi(euler[2] - psi_cmd).abs() > MAX_ANGLE_ERR);
-        match reason {
-            Some(LossReason::Pitch) | Some(LossReason::Yaw) | None => {
+            if wrap_pi(psi_cmd - ps).abs() > STEP_JUMP {
+                self.yaw_grace_until = t + STEP_GRACE;
+            }
+        }
+        self.last_cmd = Some((theta_cmd, psi_cmd));
+        match loss_of_control(pos_err, euler, theta_cmd, psi_cmd) {
+            Some(LossReason::Pitch) | Some(LossReason::Yaw) => {
+                // Re-check each axis with the grace periods applied.
+                let pitch = (euler[1] - theta_cmd).abs() > MAX_ANGLE_ERR && t >= self.pitch_grace_until;
+                let yaw = wrap_pi(euler[2] - psi_cmd).abs() > MAX_ANGLE_ERR && t >= self.yaw_grace_until;
                 if pitch {
                     Some(LossReason::Pitch)
                 } else if yaw {
                     Some(LossReason::Yaw)
+                } else if pos_err.iter().map(|e| e * e).sum::<f64>().sqrt() > MAX_POS_ERR {
+                    Some(LossReason::Position)
                 } else {
-                    // A pitch/yaw excess that has not persisted yet may hide a
-                    // position loss: check the rest on its own.
-                    if (pos_err.iter().map(|e| e * e).sum::<f64>()).sqrt() > MAX_POS_ERR {
-                        Some(LossReason::Position)
-                    } else {
-                        None
-                    }
+                    None
                 }
             }
             other => other,
@@ -228,22 +228,39 @@ mod tests {
     }
 
     #[test]
-    fn commanded_steps_are_not_losses_but_persistent_errors_are() {
+    fn commanded_steps_get_a_grace_period_other_excursions_do_not() {
         let d = |x: f64| x.to_radians();
         let mut m = LossMonitor::default();
-        // A 90° yaw step, reached after 1 s: never a loss.
-        for k in 0..1000 {
+        // A 90° yaw step at t = 1 s, followed within 1 s: never a loss.
+        for k in 0..2000 {
             let t = k as f64 * 0.002;
-            let psi = d(90.0) * (t / 1.0).min(1.0);
-            assert_eq!(m.check(t, [0.0; 3], [0.0, 0.0, psi], 0.0, d(90.0)), None, "t = {t}");
+            let cmd = if t >= 1.0 { d(90.0) } else { 0.0 };
+            let psi = d(90.0) * (t - 1.0).clamp(0.0, 1.0);
+            assert_eq!(m.check(t, [0.0; 3], [0.0, 0.0, psi], 0.0, cmd), None, "t = {t}");
         }
-        // Stuck 90° away: lost after the persistence time.
+        // Stuck 90° away after the step: lost when the grace period ends.
         let mut m = LossMonitor::default();
         let lost = (0..2000)
             .map(|k| k as f64 * 0.002)
-            .find(|&t| m.check(t, [0.0; 3], [0.0, 0.0, 0.0], 0.0, d(90.0)).is_some())
+            .find(|&t| {
+                m.check(t, [0.0; 3], [0.0; 3], 0.0, if t >= 1.0 { d(90.0) } else { 0.0 })
+                    .is_some()
+            })
             .unwrap();
-        assert!((lost - ANGLE_PERSISTENCE).abs() < 0.003, "{lost}");
+        assert!((lost - (1.0 + STEP_GRACE)).abs() < 0.003, "{lost}");
+        // A pitch excursion without a commanded step counts at once.
+        let mut m = LossMonitor::default();
+        assert_eq!(m.check(0.0, [0.0; 3], [0.0, 0.0, 0.0], 0.0, 0.0), None);
+        assert_eq!(
+            m.check(0.002, [0.0; 3], [0.0, d(61.0), 0.0], 0.0, 0.0),
+            Some(LossReason::Pitch)
+        );
+        // A slowly turning yaw command (the helix) is no step.
+        let mut m = LossMonitor::default();
+        let lost = (0..2000)
+            .map(|k| k as f64 * 0.002)
+            .find(|&t| m.check(t, [0.0; 3], [0.0; 3], 0.0, -0.4 * t).is_some());
+        assert!(lost.is_some_and(|t| (t - d(60.0) / 0.4).abs() < 0.01), "{lost:?}");
         // Roll counts at once.
         let mut m = LossMonitor::default();
         assert_eq!(

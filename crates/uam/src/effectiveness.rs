@@ -80,6 +80,19 @@ pub struct EffectivenessReport {
     pub min_eig_real_profile: f64,
     /// Largest |eigenvalue| along the same motion.
     pub max_eig_abs_profile: f64,
+    /// Eigenvalues of G_true·G_ini⁻¹ at Pose 1 and Pose 2 with the 1 kg object, (re, im).
+    pub eig_pose1: [(f64, f64); 5],
+    pub eig_pose2: [(f64, f64); 5],
+}
+
+/// Eigenvalues of `G_true·G_ini⁻¹` (the fixed-G INDI loop gain) at a pose, sorted by real part.
+pub fn loop_gain_eigenvalues(params: &PlantParams, q: [f64; 3], payload: f64) -> Option<[(f64, f64); 5]> {
+    let gi = g_ini_inv(&params.vehicle).ok()?;
+    let gt = g_true_inv(params, q, payload)?.try_inverse()?;
+    let e = (gt * gi).complex_eigenvalues();
+    let mut v: [(f64, f64); 5] = core::array::from_fn(|i| (e[i].re, e[i].im));
+    v.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    Some(v)
 }
 
 /// A Table 1 row: left-hand side (row, col), right-hand side and sign (or a zero), tolerance.
@@ -234,7 +247,10 @@ pub fn analyse(params: &PlantParams) -> EffectivenessReport {
         }
     }
     let _ = g_ini;
+    let nan = [(f64::NAN, f64::NAN); 5];
     EffectivenessReport {
+        eig_pose1: loop_gain_eigenvalues(params, profile.pose1, 1.0).unwrap_or(nan),
+        eig_pose2: loop_gain_eigenvalues(params, profile.pose2, 1.0).unwrap_or(nan),
         samples,
         g_ini_inv: gi,
         relations: rel,
@@ -315,6 +331,24 @@ impl EffectivenessReport {
             "\nEigenvalues of G_true·G_ini⁻¹ along the arm motion (1 kg object): min real part {:.3}, max |λ| {:.3} \
              (fixed-G INDI needs every real part > 0 and is sluggish/oscillatory far from 1).",
             self.min_eig_real_profile, self.max_eig_abs_profile
+        );
+        let fmt = |v: &[(f64, f64); 5]| {
+            v.iter()
+                .map(|(re, im)| {
+                    if im.abs() < 1e-9 {
+                        format!("{re:.3}")
+                    } else {
+                        format!("{re:.3}{im:+.3}i")
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let _ = writeln!(
+            s,
+            "\n- Pose 1 (retracted), 1 kg: λ = {}\n- Pose 2 (extended), 1 kg: λ = {}",
+            fmt(&self.eig_pose1),
+            fmt(&self.eig_pose2)
         );
         s
     }

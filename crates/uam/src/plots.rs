@@ -149,7 +149,7 @@ fn fig7(results: &[RunResult], out: &Path) -> Result<(), PlotError> {
 fn fig8(r: &RunResult, path: &Path) -> Result<(), PlotError> {
     let mut fig = Figure::new(
         format!(
-            "{}, uam-adaptive: adapted Ĝ⁻¹ (left) vs true G⁻¹ (right, arm locked, at the UAV CoM) — cf. paper Fig. 8",
+            "{}, uam-adaptive: adapted Ĝ^-1 (left) vs true G^-1 (right, arm locked, at the UAV CoM) — cf. paper Fig. 8",
             r.spec.scenario.name()
         ),
         5,
@@ -157,7 +157,7 @@ fn fig8(r: &RunResult, path: &Path) -> Result<(), PlotError> {
     );
     let t: Vec<f64> = r.records.iter().map(|x| x.time).collect();
     for j in 0..5 {
-        for (side, title) in [(0, "adapted Ĝ⁻¹"), (1, "true G⁻¹")] {
+        for (side, title) in [(0, "adapted Ĝ^-1"), (1, "true G^-1")] {
             let mut p = Panel::new(format!("{title}, column {}", j + 1), "t [s]", "");
             for i in 0..5 {
                 let y = r
@@ -171,7 +171,7 @@ fn fig8(r: &RunResult, path: &Path) -> Result<(), PlotError> {
                         }
                     })
                     .collect();
-                p = p.with_series(Series::new(format!("G⁻¹{}{}", i + 1, j + 1), t.clone(), y));
+                p = p.with_series(Series::new(format!("Ginv_{}{}", i + 1, j + 1), t.clone(), y));
             }
             fig = fig.with_panel(p);
         }

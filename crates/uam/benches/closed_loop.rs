@@ -1,0 +1,41 @@
+//! `controller_step`: one full controller step (cascade + INDI + adaptive KF)
+//! on inputs recorded from a real closed-loop run (helix, uam-adaptive, noise
+//! on); `helix_native`: the whole 35 s helix natively (plant + controller).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::hint::black_box;
+use uam::runner::{measurements_of, reference_of, run, Config, RunSpec};
+use uam_core::controller::Controller;
+use uam_core::scenario::ScenarioKind;
+
+fn benches(c: &mut Criterion) {
+    let spec = RunSpec::new(ScenarioKind::Helix, Config::UamAdaptive);
+    let rec = run(&spec).expect("run").records;
+    let inputs: Vec<_> = rec
+        .iter()
+        .map(|r| (reference_of(&r.reference), measurements_of(&r.sensors)))
+        .collect();
+    let fresh = Controller::new(spec.controller_params()).expect("controller");
+    let mut ctrl = fresh.clone();
+    let mut k = 0usize;
+    c.bench_function("controller_step", |b| {
+        b.iter(|| {
+            if k == inputs.len() {
+                k = 0;
+                ctrl = fresh.clone();
+            }
+            let (r, m) = &inputs[k];
+            k += 1;
+            black_box(ctrl.step(black_box(r), black_box(m)).actuator_cmd.omega1)
+        })
+    });
+    let mut g = c.benchmark_group("helix_native");
+    g.sample_size(10);
+    g.bench_function("helix_native", |b| {
+        b.iter(|| black_box(run(&spec).expect("run").summary.pos_err_rms_m))
+    });
+    g.finish();
+}
+
+criterion_group!(closed_loop, benches);
+criterion_main!(closed_loop);

@@ -107,3 +107,24 @@ fn same_seed_gives_a_bit_identical_summary() {
     };
     assert_ne!(ja, serde_json::to_string(&c).unwrap());
 }
+
+#[test]
+fn position_steps_settle_without_large_overshoot() {
+    // README: the 2 m steps overshoot by less than 0.1 m, with and without the arm.
+    for c in [Config::UavFixed, Config::UamAdaptive] {
+        let r = run(&spec(ScenarioKind::Step, c, 1, None)).unwrap();
+        let over = |axis: usize, from: f64, to: f64, target: f64| {
+            r.records
+                .iter()
+                .filter(|x| x.time >= from && x.time < to)
+                .map(|x| x.truth.position[axis] - target)
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        for (axis, from, target) in [(0, 5.0, 2.0), (1, 10.0, 2.0), (2, 15.0, 4.0)] {
+            let o = over(axis, from, from + 5.0, target);
+            assert!(o < 0.1, "{}: overshoot {o} m on axis {axis}", c.name());
+            // It does reach the target.
+            assert!(o > -0.05, "{}: axis {axis} never reaches the step ({o})", c.name());
+        }
+    }
+}

@@ -1,0 +1,130 @@
+//! FMU state on the real models (the plant and the controller together, in co-simulation):
+//! `fmi2GetFMUstate` at 10 s, run to 20 s, `fmi2SetFMUstate`, rerun to 20 s → identical;
+//! serialize → free both instances → deserialize into fresh instances → identical
+//! continuation.
+
+mod common;
+
+use common::{compare, fmus, CoSim, Columns};
+use fmi::traits::FmiStatus;
+use uam::runner::{Config, RunSpec};
+use uam_core::scenario::ScenarioKind;
+
+/// 10 s of communication steps at T = 2 ms.
+const TEN_S: usize = 5000;
+
+fn spec() -> RunSpec {
+    // Noise on: the noise generator's state is part of the FMU state.
+    RunSpec::new(ScenarioKind::Helix, Config::UamAdaptive)
+}
+
+#[test]
+fn get_set_and_serialized_states_continue_identically() {
+    let spec = spec();
+    let mut sim = CoSim::new(&spec, "state");
+    let columns = Columns::all_outputs(&sim);
+    sim.advance(TEN_S);
+    let c_state = sim.ctrl.inst.get_fmu_state().expect("controller fmi2GetFMUstate");
+    let p_state = sim.plant.inst.get_fmu_state().expect("plant fmi2GetFMUstate");
+    let first = sim.trace(TEN_S, &columns);
+
+    // Restore and rerun.
+    sim.ctrl
+        .inst
+        .set_fmu_state(&c_state)
+        .ok()
+        .expect("controller fmi2SetFMUstate");
+    sim.plant
+        .inst
+        .set_fmu_state(&p_state)
+        .ok()
+        .expect("plant fmi2SetFMUstate");
+    sim.k = TEN_S;
+    let again = sim.trace(TEN_S, &columns);
+    if let Some(d) = compare(&columns.names, &first, &again) {
+        panic!("after fmi2SetFMUstate: {d}");
+    }
+    // The run did move: the 10 s → 20 s rows are not all equal to the first one.
+    assert!(first.iter().any(|r| r != &first[0]));
+
+    // Serialize, free both instances, deserialize into fresh (uninitialised) instances.
+    let c_bytes = sim
+        .ctrl
+        .inst
+        .serialize_fmu_state(&c_state)
+        .expect("controller serialize");
+    let p_bytes = sim.plant.inst.serialize_fmu_state(&p_state).expect("plant serialize");
+    drop(sim);
+    let f = fmus();
+    let mut fresh = CoSim::instantiate(&spec, "state-fresh", &f.controller, &f.plant);
+    let c = fresh
+        .ctrl
+        .inst
+        .deserialize_fmu_state(&c_bytes)
+        .expect("controller deserialize");
+    let p = fresh
+        .plant
+        .inst
+        .deserialize_fmu_state(&p_bytes)
+        .expect("plant deserialize");
+    fresh
+        .ctrl
+        .inst
+        .set_fmu_state(&c)
+        .ok()
+        .expect("controller set deserialized state");
+    fresh
+        .plant
+        .inst
+        .set_fmu_state(&p)
+        .ok()
+        .expect("plant set deserialized state");
+    fresh.k = TEN_S;
+    let restored = fresh.trace(TEN_S, &columns);
+    if let Some(d) = compare(&columns.names, &first, &restored) {
+        panic!("after serialize/free/deserialize: {d}");
+    }
+    eprintln!(
+        "states: controller {} bytes, plant {} bytes; {} outputs x {} rows identical",
+        c_bytes.len(),
+        p_bytes.len(),
+        columns.names.len(),
+        first.len()
+    );
+}
+
+/// A serialized state is self-contained: it also restores into an instance that ran a
+/// different experiment (another seed), and a state of one model is refused by the other.
+#[test]
+fn a_deserialized_state_overrides_a_different_run_and_the_models_refuse_each_others_states() {
+    let spec = spec();
+    let mut a = CoSim::new(&spec, "state-a");
+    let columns = Columns::all_outputs(&a);
+    a.advance(500);
+    let pa = a.plant.inst.get_fmu_state().unwrap();
+    let ca = a.ctrl.inst.get_fmu_state().unwrap();
+    let p_bytes = a.plant.inst.serialize_fmu_state(&pa).unwrap();
+    let c_bytes = a.ctrl.inst.serialize_fmu_state(&ca).unwrap();
+    let expected = a.trace(500, &columns);
+
+    let mut other = spec;
+    other.seed = 7;
+    let mut b = CoSim::new(&other, "state-b");
+    b.advance(1234);
+    let p = b.plant.inst.deserialize_fmu_state(&p_bytes).unwrap();
+    let c = b.ctrl.inst.deserialize_fmu_state(&c_bytes).unwrap();
+    b.plant.inst.set_fmu_state(&p).ok().unwrap();
+    b.ctrl.inst.set_fmu_state(&c).ok().unwrap();
+    b.k = 500;
+    let got = b.trace(500, &columns);
+    assert!(compare(&columns.names, &expected, &got).is_none());
+
+    // The plant's bytes are not a controller state.
+    assert!(b.ctrl.inst.deserialize_fmu_state(&p_bytes).is_err());
+    assert!(b.plant.inst.deserialize_fmu_state(&c_bytes).is_err());
+    assert!(b
+        .plant
+        .inst
+        .deserialize_fmu_state(&p_bytes[..p_bytes.len() / 2])
+        .is_err());
+}

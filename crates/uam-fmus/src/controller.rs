@@ -1,0 +1,448 @@
+//! `UamController`: the adaptive INDI² + PD controller of `uam-core` as an FMI 2.0
+//! Co-Simulation model. The design notes shipped in the FMU (`documentation/design.md`) are
+//! in [`crate::CONTROLLER_DESIGN`].
+
+use std::ffi::CString;
+
+use serde::{Deserialize, Serialize};
+use uam_core::adaptive::{EffectivenessLaw, KalmanParams, KfPreset, LawKind};
+use uam_core::controller::{Controller, ControllerOutput, ControllerParams, Health, Measurements, Reference};
+use uam_core::math::G0;
+use uam_core::mixer::{control_from_actuators, Actuators, Vector5};
+use uam_core::ports as p;
+use uam_fmi::{Fmi2Model, Logger, ScalarVariable, StepError, UnitDef};
+
+use crate::units::{self, g_inv_unit};
+
+/// `kf_preset`: 0 = the default (normalised) Kalman tuning, 1 = the paper's raw values, 2 = the
+/// `adaptation.kalman` section of `params_json`.
+pub mod kf_preset {
+    /// `KalmanParams::default()` (SPEC §4.3 "what worked").
+    pub const DEFAULT: i32 = 0;
+    /// `KalmanParams::preset(KfPreset::Paper)`.
+    pub const PAPER: i32 = 1;
+    /// Whatever `params_json` says (its defaults where it says nothing).
+    pub const FROM_JSON: i32 = 2;
+}
+
+/// The controller FMU: parameters, held inputs, the controller and its last output.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ControllerFmu {
+    adaptive: bool,
+    adaptation_start: f64,
+    kf_preset: i32,
+    feed_forward: bool,
+    velocity_reference: bool,
+    gravity: f64,
+    params_json: CString,
+    reference: Reference,
+    meas: Measurements,
+    ctrl: Controller,
+    out: ControllerOutput,
+    initialized: bool,
+}
+
+impl ControllerFmu {
+    /// The controller parameters the current FMU parameters define: `params_json` (or the
+    /// defaults), then the named parameters on top.
+    pub fn controller_params(&self) -> Result<ControllerParams, String> {
+        let mut c: ControllerParams = if self.params_json.is_empty() {
+            ControllerParams::default()
+        } else {
+            let text = self.params_json.to_str().map_err(|e| format!("params_json: {e}"))?;
+            serde_json::from_str(text).map_err(|e| format!("params_json: {e}"))?
+        };
+        c.adaptation.law = if self.adaptive { LawKind::Kalman } else { LawKind::Fixed };
+        c.adaptation.start_time = self.adaptation_start;
+        c.adaptation.kalman = match self.kf_preset {
+            kf_preset::DEFAULT => KalmanParams::default(),
+            kf_preset::PAPER => KalmanParams::preset(KfPreset::Paper),
+            _ => c.adaptation.kalman,
+        };
+        c.feed_forward = self.feed_forward;
+        c.velocity_reference = self.velocity_reference;
+        c.position.gravity = self.gravity;
+        Ok(c)
+    }
+
+    /// The controller in use.
+    pub fn controller(&self) -> &Controller {
+        &self.ctrl
+    }
+
+    /// Rebuilds the controller from the parameters (before initialization only).
+    fn rebuild(&mut self) -> Result<(), String> {
+        let ctrl = Controller::new(self.controller_params()?).map_err(|e| format!("controller: {e}"))?;
+        self.out = initial_output(&ctrl);
+        self.ctrl = ctrl;
+        Ok(())
+    }
+
+    /// After a parameter changed: rebuild so that outputs read before
+    /// `fmi2ExitInitializationMode` reflect it. A failure is reported there.
+    fn parameters_changed(&mut self) -> Result<(), String> {
+        if !self.initialized {
+            let _ = self.rebuild();
+        }
+        Ok(())
+    }
+}
+
+/// What the outputs show before the first `fmi2DoStep`: the bare UAV's hover trim (the command
+/// the controller holds before its first valid sample), `Acc_cmd = Acc = (0, 0, 0, 0, g)`, the
+/// initial weights.
+fn initial_output(c: &Controller) -> ControllerOutput {
+    let hover = Vector5::new(0.0, 0.0, 0.0, 0.0, c.params().position.gravity);
+    let trim = c.hover_trim();
+    let u = control_from_actuators(&trim);
+    ControllerOutput {
+        actuator_cmd: trim,
+        acc_cmd: hover,
+        acc_filtered: hover,
+        u0: u,
+        u_cmd: u,
+        phi_cmd: 0.0,
+        theta_cmd: 0.0,
+        psi_cmd: 0.0,
+        k_hat: c.law().k_hat(),
+        g_inv_hat: c.law().g_inv(),
+        health: Health::default(),
+        time: 0.0,
+    }
+}
+
+type C = ControllerFmu;
+type V = ScalarVariable<C>;
+type Setter = fn(&mut C, f64) -> Result<(), String>;
+
+macro_rules! array_input {
+    ($get:ident, $set:ident, $a:ident . $b:ident) => {
+        fn $get<const I: usize>(m: &C) -> f64 {
+            m.$a.$b[I]
+        }
+        fn $set<const I: usize>(m: &mut C, v: f64) -> Result<(), String> {
+            m.$a.$b[I] = v;
+            Ok(())
+        }
+    };
+}
+array_input!(gyro, set_gyro, meas.gyro);
+array_input!(accel, set_accel, meas.accel);
+array_input!(pos, set_pos, meas.position_enu);
+array_input!(vel, set_vel, meas.velocity_enu);
+array_input!(euler, set_euler, meas.euler);
+array_input!(ref_p, set_ref_p, reference.p_enu);
+array_input!(ref_v, set_ref_v, reference.v_enu_ff);
+array_input!(ref_a, set_ref_a, reference.a_enu_ff);
+
+fn act<const I: usize>(m: &C) -> f64 {
+    m.meas.actuators.to_array()[I]
+}
+fn set_act<const I: usize>(m: &mut C, v: f64) -> Result<(), String> {
+    let mut a = m.meas.actuators.to_array();
+    a[I] = v;
+    m.meas.actuators = Actuators::from_array(a);
+    Ok(())
+}
+fn cmd<const I: usize>(m: &C) -> f64 {
+    m.out.actuator_cmd.to_array()[I]
+}
+fn acc_cmd<const I: usize>(m: &C) -> f64 {
+    m.out.acc_cmd[I]
+}
+fn acc<const I: usize>(m: &C) -> f64 {
+    m.out.acc_filtered[I]
+}
+fn k_hat<const I: usize>(m: &C) -> f64 {
+    m.out.k_hat[I]
+}
+fn g_hat<const I: usize, const J: usize>(m: &C) -> f64 {
+    m.out.g_inv_hat[(I, J)]
+}
+
+const fn input(vr: u32, name: &'static str, get: fn(&C) -> f64, set: Setter, unit: &'static str, d: &'static str) -> V {
+    V::real(vr, name, get)
+        .input()
+        .setter(set)
+        .start(0.0)
+        .unit(unit)
+        .description(d)
+}
+const fn output(vr: u32, name: &'static str, get: fn(&C) -> f64, unit: &'static str, d: &'static str) -> V {
+    V::real(vr, name, get).output().unit(unit).description(d)
+}
+const fn weight(vr: u32, i: usize, get: fn(&C) -> f64) -> V {
+    V::real(vr, p::K_HAT[i], get).output().description(
+        "Adaptive weight of the Kalman law (paper eq. 20-23), Ghat_inv = K_hat o G_ini_inv; 1 for the fixed law",
+    )
+}
+const fn g_hat_var(vr: u32, i: usize, j: usize, get: fn(&C) -> f64) -> V {
+    V::real(vr, p::G_HAT_INV[i][j], get)
+        .output()
+        .unit(g_inv_unit(j))
+        .description("Element (row, column in the name) of the estimated control effectiveness inverse Ghat_inv (eq. 21) used for this command")
+}
+
+const GYRO: &str = "Measured body rate (gyro), body FLU axes";
+const ACCEL: &str = "Measured specific force at the UAV CoM (accelerometer), body FLU axes";
+const OMEGA: &str = "Measured propeller speed: omega1 left main, omega2 tail (signed), omega3 right main";
+const ALPHA: &str = "Measured main-propeller tilt about body y: alpha1 left, alpha3 right";
+const POS: &str = "Measured UAV CoM position, world ENU";
+const VEL: &str = "Measured UAV CoM velocity, world ENU";
+const EUL: &str = "Measured attitude, ZYX Euler angles (phi roll, theta pitch, psi yaw)";
+const REF_P: &str = "Position reference, world ENU";
+const REF_V: &str = "Reference velocity, world ENU (D-term reference if velocity_reference)";
+const REF_A: &str = "Reference acceleration, world ENU (used only if feed_forward)";
+const CMD_W: &str =
+    "Propeller speed command (eq. 9, clamped to range): omega1 left main, omega2 tail (signed), omega3 right main";
+const CMD_A: &str = "Main-propeller tilt command (eq. 9, clamped to range): alpha1 left, alpha3 right";
+const ACC_CMD: &str =
+    "INDI acceleration command Acc_cmd: body angular acceleration (dP, dQ, dR) or specific force (ax, az)";
+const ACC: &str =
+    "Filtered measured acceleration Acc (0.1 s low-pass, INDI feedback): (dP, dQ, dR) or specific force (ax, az)";
+
+/// Value references of the parameters (inputs and outputs: see [`VARIABLES`]; a master should
+/// look names up in modelDescription.xml).
+pub mod vr {
+    #![allow(missing_docs)]
+    pub const ADAPTIVE: u32 = 89;
+    pub const ADAPTATION_START: u32 = 90;
+    pub const KF_PRESET: u32 = 91;
+    pub const FEED_FORWARD: u32 = 92;
+    pub const VELOCITY_REFERENCE: u32 = 93;
+    pub const GRAVITY: u32 = 94;
+    pub const PARAMS_JSON: u32 = 95;
+    pub const SAMPLE_PERIOD: u32 = 96;
+}
+
+/// The variable table of `UamController`: the single declaration of every variable.
+/// Value reference = index.
+#[rustfmt::skip]
+pub static VARIABLES: [V; 97] = [
+    // Inputs: sensors (same names as the plant's outputs).
+    input(0, p::SENS_GYRO[0], gyro::<0>, set_gyro::<0>, "rad/s", GYRO),
+    input(1, p::SENS_GYRO[1], gyro::<1>, set_gyro::<1>, "rad/s", GYRO),
+    input(2, p::SENS_GYRO[2], gyro::<2>, set_gyro::<2>, "rad/s", GYRO),
+    input(3, p::SENS_ACCEL[0], accel::<0>, set_accel::<0>, "m/s2", ACCEL),
+    input(4, p::SENS_ACCEL[1], accel::<1>, set_accel::<1>, "m/s2", ACCEL),
+    input(5, p::SENS_ACCEL[2], accel::<2>, set_accel::<2>, "m/s2", ACCEL),
+    input(6, p::SENS_ACT[0], act::<0>, set_act::<0>, "rad/s", OMEGA),
+    input(7, p::SENS_ACT[1], act::<1>, set_act::<1>, "rad/s", OMEGA),
+    input(8, p::SENS_ACT[2], act::<2>, set_act::<2>, "rad/s", OMEGA),
+    input(9, p::SENS_ACT[3], act::<3>, set_act::<3>, "rad", ALPHA),
+    input(10, p::SENS_ACT[4], act::<4>, set_act::<4>, "rad", ALPHA),
+    input(11, p::SENS_P[0], pos::<0>, set_pos::<0>, "m", POS),
+    input(12, p::SENS_P[1], pos::<1>, set_pos::<1>, "m", POS),
+    input(13, p::SENS_P[2], pos::<2>, set_pos::<2>, "m", POS),
+    input(14, p::SENS_V[0], vel::<0>, set_vel::<0>, "m/s", VEL),
+    input(15, p::SENS_V[1], vel::<1>, set_vel::<1>, "m/s", VEL),
+    input(16, p::SENS_V[2], vel::<2>, set_vel::<2>, "m/s", VEL),
+    input(17, p::SENS_EULER[0], euler::<0>, set_euler::<0>, "rad", EUL),
+    input(18, p::SENS_EULER[1], euler::<1>, set_euler::<1>, "rad", EUL),
+    input(19, p::SENS_EULER[2], euler::<2>, set_euler::<2>, "rad", EUL),
+    // Inputs: the reference (from the scenario).
+    input(20, p::REF_P[0], ref_p::<0>, set_ref_p::<0>, "m", REF_P),
+    input(21, p::REF_P[1], ref_p::<1>, set_ref_p::<1>, "m", REF_P),
+    input(22, p::REF_P[2], ref_p::<2>, set_ref_p::<2>, "m", REF_P),
+    input(23, p::REF_THETA, |m| m.reference.theta, |m, v| { m.reference.theta = v; Ok(()) }, "rad",
+        "Pitch command theta (negative = nose up)"),
+    input(24, p::REF_PSI, |m| m.reference.psi, |m, v| { m.reference.psi = v; Ok(()) }, "rad",
+        "Yaw command psi (any value, the error is wrapped; psi = 0 is nose East)"),
+    input(25, p::REF_V[0], ref_v::<0>, set_ref_v::<0>, "m/s", REF_V),
+    input(26, p::REF_V[1], ref_v::<1>, set_ref_v::<1>, "m/s", REF_V),
+    input(27, p::REF_V[2], ref_v::<2>, set_ref_v::<2>, "m/s", REF_V),
+    input(28, p::REF_A[0], ref_a::<0>, set_ref_a::<0>, "m/s2", REF_A),
+    input(29, p::REF_A[1], ref_a::<1>, set_ref_a::<1>, "m/s2", REF_A),
+    input(30, p::REF_A[2], ref_a::<2>, set_ref_a::<2>, "m/s2", REF_A),
+    // Outputs: actuator commands (same names as the plant's inputs).
+    output(31, p::CMD_ACT[0], cmd::<0>, "rad/s", CMD_W),
+    output(32, p::CMD_ACT[1], cmd::<1>, "rad/s", CMD_W),
+    output(33, p::CMD_ACT[2], cmd::<2>, "rad/s", CMD_W),
+    output(34, p::CMD_ACT[3], cmd::<3>, "rad", CMD_A),
+    output(35, p::CMD_ACT[4], cmd::<4>, "rad", CMD_A),
+    // Outputs: diagnostics.
+    output(36, p::CTRL_ACC_CMD[0], acc_cmd::<0>, "rad/s2", ACC_CMD),
+    output(37, p::CTRL_ACC_CMD[1], acc_cmd::<1>, "rad/s2", ACC_CMD),
+    output(38, p::CTRL_ACC_CMD[2], acc_cmd::<2>, "rad/s2", ACC_CMD),
+    output(39, p::CTRL_ACC_CMD[3], acc_cmd::<3>, "m/s2", ACC_CMD),
+    output(40, p::CTRL_ACC_CMD[4], acc_cmd::<4>, "m/s2", ACC_CMD),
+    output(41, p::CTRL_ACC[0], acc::<0>, "rad/s2", ACC),
+    output(42, p::CTRL_ACC[1], acc::<1>, "rad/s2", ACC),
+    output(43, p::CTRL_ACC[2], acc::<2>, "rad/s2", ACC),
+    output(44, p::CTRL_ACC[3], acc::<3>, "m/s2", ACC),
+    output(45, p::CTRL_ACC[4], acc::<4>, "m/s2", ACC),
+    output(46, p::CTRL_PHI_CMD, |m| m.out.phi_cmd, "rad", "Roll command from the position loop (lateral motion by roll)"),
+    V::integer(47, p::CTRL_HEALTH, |m| m.out.health.bits() as i32)
+        .output()
+        .description("Health bit set: 1 invalid input (last command held), 2 actuator saturated, 4 roll limited, \
+                      8 adaptation active, 16 adaptation frozen, 32 Kalman update applied, 64 a weight on its bound"),
+    // Outputs: the 16 weights and Ghat_inv.
+    weight(48, 0, k_hat::<0>),
+    weight(49, 1, k_hat::<1>),
+    weight(50, 2, k_hat::<2>),
+    weight(51, 3, k_hat::<3>),
+    weight(52, 4, k_hat::<4>),
+    weight(53, 5, k_hat::<5>),
+    weight(54, 6, k_hat::<6>),
+    weight(55, 7, k_hat::<7>),
+    weight(56, 8, k_hat::<8>),
+    weight(57, 9, k_hat::<9>),
+    weight(58, 10, k_hat::<10>),
+    weight(59, 11, k_hat::<11>),
+    weight(60, 12, k_hat::<12>),
+    weight(61, 13, k_hat::<13>),
+    weight(62, 14, k_hat::<14>),
+    weight(63, 15, k_hat::<15>),
+    g_hat_var(64, 0, 0, g_hat::<0, 0>),
+    g_hat_var(65, 0, 1, g_hat::<0, 1>),
+    g_hat_var(66, 0, 2, g_hat::<0, 2>),
+    g_hat_var(67, 0, 3, g_hat::<0, 3>),
+    g_hat_var(68, 0, 4, g_hat::<0, 4>),
+    g_hat_var(69, 1, 0, g_hat::<1, 0>),
+    g_hat_var(70, 1, 1, g_hat::<1, 1>),
+    g_hat_var(71, 1, 2, g_hat::<1, 2>),
+    g_hat_var(72, 1, 3, g_hat::<1, 3>),
+    g_hat_var(73, 1, 4, g_hat::<1, 4>),
+    g_hat_var(74, 2, 0, g_hat::<2, 0>),
+    g_hat_var(75, 2, 1, g_hat::<2, 1>),
+    g_hat_var(76, 2, 2, g_hat::<2, 2>),
+    g_hat_var(77, 2, 3, g_hat::<2, 3>),
+    g_hat_var(78, 2, 4, g_hat::<2, 4>),
+    g_hat_var(79, 3, 0, g_hat::<3, 0>),
+    g_hat_var(80, 3, 1, g_hat::<3, 1>),
+    g_hat_var(81, 3, 2, g_hat::<3, 2>),
+    g_hat_var(82, 3, 3, g_hat::<3, 3>),
+    g_hat_var(83, 3, 4, g_hat::<3, 4>),
+    g_hat_var(84, 4, 0, g_hat::<4, 0>),
+    g_hat_var(85, 4, 1, g_hat::<4, 1>),
+    g_hat_var(86, 4, 2, g_hat::<4, 2>),
+    g_hat_var(87, 4, 3, g_hat::<4, 3>),
+    g_hat_var(88, 4, 4, g_hat::<4, 4>),
+    // Parameters.
+    V::boolean(vr::ADAPTIVE, "adaptive", |m| m.adaptive)
+        .parameter()
+        .setter_bool(|m, b| { m.adaptive = b; m.parameters_changed() })
+        .start_bool(true)
+        .description("true: the Kalman adaptive law estimates Ghat_inv; false: traditional INDI with Ghat_inv = G_ini_inv"),
+    V::real(vr::ADAPTATION_START, "adaptation_start", |m| m.adaptation_start)
+        .parameter()
+        .setter(|m, v| { m.adaptation_start = v; m.parameters_changed() })
+        .start(2.0)
+        .min(0.0)
+        .max(1e6)
+        .unit("s")
+        .description("Controller time at which adaptation starts, counted from the start of the simulation \
+                      (paper: 2 s in the step test, 0 s in the helix)"),
+    V::integer(vr::KF_PRESET, "kf_preset", |m| m.kf_preset)
+        .parameter()
+        .setter_int(|m, n| { m.kf_preset = n; m.parameters_changed() })
+        .start_int(kf_preset::DEFAULT)
+        .min_int(0)
+        .max_int(2)
+        .description("Kalman-law tuning: 0 default (U normalised by omega_hover^2, 10 Hz updates, Q 1e-4, R 1e-5), \
+                      1 the paper's raw values, 2 the adaptation.kalman section of params_json"),
+    V::boolean(vr::FEED_FORWARD, "feed_forward", |m| m.feed_forward)
+        .parameter()
+        .setter_bool(|m, b| { m.feed_forward = b; m.parameters_changed() })
+        .start_bool(false)
+        .description("Add the reference acceleration ref.aE/aN/aU as feed-forward (false = the paper's setup)"),
+    V::boolean(vr::VELOCITY_REFERENCE, "velocity_reference", |m| m.velocity_reference)
+        .parameter()
+        .setter_bool(|m, b| { m.velocity_reference = b; m.parameters_changed() })
+        .start_bool(true)
+        .description("D term on (ref.v - sens.v) (true) or on -sens.v only (false)"),
+    V::real(vr::GRAVITY, "gravity", |m| m.gravity)
+        .parameter()
+        .setter(|m, v| { m.gravity = v; m.parameters_changed() })
+        .start(G0)
+        .min(0.0)
+        .max(30.0)
+        .unit("m/s2")
+        .description("Gravity the position loop compensates (hover specific force command)"),
+    V::string(vr::PARAMS_JSON, "params_json", |m| m.params_json.as_c_str())
+        .parameter()
+        .setter_str(|m, s| {
+            let text = s.to_str().map_err(|e| format!("params_json: {e}"))?;
+            if !text.is_empty() {
+                serde_json::from_str::<ControllerParams>(text).map_err(|e| format!("params_json: {e}"))?;
+            }
+            m.params_json = s.to_owned();
+            m.parameters_changed()
+        })
+        .start_str("")
+        .description("Optional ControllerParams as JSON (gains, limits, filters; missing fields keep their defaults). \
+                      The named parameters above override the fields they name"),
+    V::real(vr::SAMPLE_PERIOD, "sample_period", |m| m.ctrl.params().sample_period)
+        .calculated_parameter()
+        .unit("s")
+        .description("Controller sample period T: every communication step must be a whole multiple of it"),
+];
+
+/// The description attribute of `UamController`.
+pub const DESCRIPTION: &str = "Adaptive INDI^2 + PD controller of the Navig8 tilt-rotor UAM (Park et al. 2024): \
+    position and attitude PIDs, incremental nonlinear dynamic inversion with a Kalman-filter estimate of G^-1; \
+    one controller sample per default step. Design notes: documentation/design.md";
+
+impl Fmi2Model for ControllerFmu {
+    const MODEL_NAME: &'static str = "UamController";
+    const MODEL_IDENTIFIER: &'static str = "UamController";
+    const GUID: &'static str = "{3b6a1f7e-5c2d-4e89-9a41-c0d7e2b58f13}";
+    const DESCRIPTION: &'static str = DESCRIPTION;
+    const VERSION: Option<&'static str> = Some(env!("CARGO_PKG_VERSION"));
+    const DEFAULT_START_TIME: Option<f64> = Some(0.0);
+    const DEFAULT_STOP_TIME: Option<f64> = Some(35.0);
+    const DEFAULT_STEP_SIZE: Option<f64> = Some(uam_core::controller::DEFAULT_SAMPLE_PERIOD);
+    /// A sampled-data controller: the step must be a constant whole multiple of the sample
+    /// period, so it does not claim variable communication steps.
+    const CAN_HANDLE_VARIABLE_STEP: bool = false;
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn units() -> &'static [UnitDef] {
+        &units::CONTROLLER
+    }
+
+    fn instantiate(_resource_location: Option<&str>) -> Result<Self, String> {
+        let ctrl = Controller::new(ControllerParams::default()).map_err(|e| format!("controller: {e}"))?;
+        let mut m = ControllerFmu {
+            adaptive: true,
+            adaptation_start: 2.0,
+            kf_preset: kf_preset::DEFAULT,
+            feed_forward: false,
+            velocity_reference: true,
+            gravity: G0,
+            params_json: CString::default(),
+            reference: Reference::default(),
+            meas: Measurements::default(),
+            out: initial_output(&ctrl),
+            ctrl,
+            initialized: false,
+        };
+        m.rebuild()?;
+        Ok(m)
+    }
+
+    fn exit_initialization_mode(&mut self, _log: &Logger) -> Result<(), String> {
+        self.rebuild()?;
+        self.initialized = true;
+        Ok(())
+    }
+
+    /// `h` must be a whole multiple `n ≥ 1` of the sample period: the controller takes `n`
+    /// samples with the inputs held; the outputs are those of the last sample.
+    fn do_step(&mut self, _current_time: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
+        let period = self.ctrl.params().sample_period;
+        let n = (h / period).round();
+        if !(n >= 1.0 && (h / period - n).abs() <= 1e-9 * n) {
+            return Err(StepError::Error(format!(
+                "communication step {h} s is not a whole multiple of the controller's sample period {period} s"
+            )));
+        }
+        for _ in 0..n as u64 {
+            self.out = self.ctrl.step(&self.reference, &self.meas);
+        }
+        Ok(())
+    }
+}

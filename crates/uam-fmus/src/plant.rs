@@ -1,0 +1,601 @@
+//! `UamPlant`: the vehicle + arm + payload plant of `uam-plant` as an FMI 2.0 Co-Simulation
+//! model. The design notes shipped in the FMU (`documentation/design.md`) are in
+//! [`crate::PLANT_DESIGN`].
+
+use std::ffi::CString;
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use uam_core::math::G0;
+use uam_core::mixer::Actuators;
+use uam_core::ports as p;
+use uam_core::scenario::POSE1;
+use uam_fmi::{Fmi2Model, Logger, ScalarVariable, StepError, UnitDef};
+use uam_plant::{Plant, PlantError, PlantInputs, PlantParams};
+
+use crate::units::{self, g_inv_unit};
+
+/// The truth outputs at the current communication point, computed once per step (the same
+/// quantities, computed the same way, as `uam::runner::TruthRow`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct TruthOutputs {
+    /// UAV CoM position, ENU \[m\].
+    pub position: [f64; 3],
+    /// (φ, θ, ψ) \[rad\].
+    pub euler: [f64; 3],
+    /// Body rates (P, Q, R) \[rad/s\].
+    pub omega: [f64; 3],
+    /// `[Ṗ, Q̇, Ṙ, a^P_x, a^P_y, a^P_z]` at the UAV CoM.
+    pub acc: [f64; 6],
+    /// Joint angles \[rad\].
+    pub q: [f64; 3],
+    /// UAM CoM offset from the UAV CoM, body axes \[m\].
+    pub r_off: [f64; 3],
+    /// Total mass \[kg\].
+    pub mass: f64,
+    /// True G⁻¹ (arm locked, accelerations at the UAV CoM), row-major.
+    pub g_inv: [[f64; 5]; 5],
+}
+
+impl TruthOutputs {
+    /// The truth of `plant` at its current state.
+    pub fn of(plant: &Plant) -> Self {
+        let t = plant.truth();
+        let v = |x: Vector3<f64>| [x.x, x.y, x.z];
+        TruthOutputs {
+            position: v(t.position),
+            euler: [t.euler.0, t.euler.1, t.euler.2],
+            omega: v(t.omega),
+            acc: [
+                t.omega_dot.x,
+                t.omega_dot.y,
+                t.omega_dot.z,
+                t.specific_force.x,
+                t.specific_force.y,
+                t.specific_force.z,
+            ],
+            q: v(t.q),
+            r_off: v(t.mass_properties.r_off),
+            mass: t.mass_properties.mass,
+            g_inv: std::array::from_fn(|i| std::array::from_fn(|j| t.g_inv[(i, j)])),
+        }
+    }
+}
+
+/// The plant FMU: parameters, held inputs, the plant and its truth outputs.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PlantFmu {
+    arm_attached: bool,
+    payload_mass: f64,
+    noise_enabled: bool,
+    noise_seed: i32,
+    gravity: f64,
+    start_p: [f64; 3],
+    start_theta: f64,
+    start_psi: f64,
+    integration_step: f64,
+    params_json: CString,
+    /// `cmd.*` as held; `cmd_given[i]`: set by the master (else the trim is held).
+    cmd: [f64; 5],
+    cmd_given: [bool; 5],
+    q_cmd: [f64; 3],
+    payload_attached: bool,
+    /// `payload.mass` once the master set it (until then: `payload_mass`).
+    payload_mass_input: Option<f64>,
+    plant: Plant,
+    truth: TruthOutputs,
+    initialized: bool,
+}
+
+impl PlantFmu {
+    /// The plant parameters the current FMU parameters define: `params_json` (or the
+    /// defaults), then the named parameters on top.
+    pub fn plant_params(&self) -> Result<PlantParams, String> {
+        let mut p: PlantParams = if self.params_json.is_empty() {
+            PlantParams::default()
+        } else {
+            let text = self.params_json.to_str().map_err(|e| format!("params_json: {e}"))?;
+            serde_json::from_str(text).map_err(|e| format!("params_json: {e}"))?
+        };
+        p.arm.attached = self.arm_attached;
+        p.payload.attached = self.payload_attached;
+        p.payload.mass = self.payload_mass_now();
+        p.sensors.noise_enabled = self.noise_enabled;
+        p.sensors.seed = self.noise_seed as u64;
+        p.environment.gravity = self.gravity;
+        p.environment.integration_step = self.integration_step;
+        p.validate().map_err(|e| e.to_string())?;
+        Ok(p)
+    }
+
+    /// The plant in use.
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    /// The payload mass in effect: `payload.mass` once set, else the parameter `payload_mass`.
+    fn payload_mass_now(&self) -> f64 {
+        self.payload_mass_input.unwrap_or(self.payload_mass)
+    }
+
+    /// The initial plant, exactly as `uam::runner::initial_plant` builds it: hover trim at the
+    /// start pose with the arm at `arm.q*_cmd`, then the payload inputs (and any `cmd.*` the
+    /// master set during initialization) applied.
+    fn build(&self) -> Result<Plant, String> {
+        let params = self.plant_params()?;
+        let (mut plant, _trim) = Plant::new_trimmed(
+            params,
+            Vector3::from(self.start_p),
+            Vector3::from(self.q_cmd),
+            self.start_theta,
+            self.start_psi,
+        )
+        .map_err(|e| match e {
+            PlantError::Diverged => "no hover trim at the start pose (Newton did not converge)".to_owned(),
+            e => e.to_string(),
+        })?;
+        let mut inputs = *plant.inputs();
+        inputs.payload_attached = self.payload_attached;
+        inputs.payload_mass = self.payload_mass_now();
+        let mut cmd = inputs.actuator_cmd.to_array();
+        for ((c, given), set) in cmd.iter_mut().zip(self.cmd_given).zip(self.cmd) {
+            if given {
+                *c = set;
+            }
+        }
+        inputs.actuator_cmd = Actuators::from_array(cmd);
+        plant.set_inputs(&inputs).map_err(|e| e.to_string())?;
+        Ok(plant)
+    }
+
+    /// Before initialization, a parameter or input changed: rebuild so that outputs read in
+    /// initialization mode reflect it (a failure is reported by `fmi2ExitInitializationMode`).
+    fn changed(&mut self) -> Result<(), String> {
+        if !self.initialized {
+            if let Ok(plant) = self.build() {
+                self.truth = TruthOutputs::of(&plant);
+                self.plant = plant;
+            }
+        }
+        Ok(())
+    }
+}
+
+type P = PlantFmu;
+type V = ScalarVariable<P>;
+
+fn cmd<const I: usize>(m: &P) -> f64 {
+    m.cmd[I]
+}
+fn set_cmd<const I: usize>(m: &mut P, v: f64) -> Result<(), String> {
+    m.cmd[I] = v;
+    m.cmd_given[I] = true;
+    m.changed()
+}
+fn q_cmd<const I: usize>(m: &P) -> f64 {
+    m.q_cmd[I]
+}
+fn set_q_cmd<const I: usize>(m: &mut P, v: f64) -> Result<(), String> {
+    m.q_cmd[I] = v;
+    m.changed()
+}
+fn start_p<const I: usize>(m: &P) -> f64 {
+    m.start_p[I]
+}
+fn set_start_p<const I: usize>(m: &mut P, v: f64) -> Result<(), String> {
+    m.start_p[I] = v;
+    m.changed()
+}
+fn gyro<const I: usize>(m: &P) -> f64 {
+    m.plant.sensors().gyro[I]
+}
+fn accel<const I: usize>(m: &P) -> f64 {
+    m.plant.sensors().accel[I]
+}
+fn act<const I: usize>(m: &P) -> f64 {
+    m.plant.sensors().actuators.to_array()[I]
+}
+fn pos<const I: usize>(m: &P) -> f64 {
+    m.plant.sensors().position[I]
+}
+fn vel<const I: usize>(m: &P) -> f64 {
+    m.plant.sensors().velocity[I]
+}
+fn euler<const I: usize>(m: &P) -> f64 {
+    m.plant.sensors().euler[I]
+}
+fn t_pos<const I: usize>(m: &P) -> f64 {
+    m.truth.position[I]
+}
+fn t_euler<const I: usize>(m: &P) -> f64 {
+    m.truth.euler[I]
+}
+fn t_omega<const I: usize>(m: &P) -> f64 {
+    m.truth.omega[I]
+}
+fn t_acc<const I: usize>(m: &P) -> f64 {
+    m.truth.acc[I]
+}
+fn t_q<const I: usize>(m: &P) -> f64 {
+    m.truth.q[I]
+}
+fn t_r_off<const I: usize>(m: &P) -> f64 {
+    m.truth.r_off[I]
+}
+fn t_g_inv<const I: usize, const J: usize>(m: &P) -> f64 {
+    m.truth.g_inv[I][J]
+}
+
+const fn output(vr: u32, name: &'static str, get: fn(&P) -> f64, unit: &'static str, d: &'static str) -> V {
+    V::real(vr, name, get).output().unit(unit).description(d)
+}
+const fn g_inv_var(vr: u32, i: usize, j: usize, get: fn(&P) -> f64) -> V {
+    V::real(vr, p::G_TRUE_INV[i][j], get)
+        .output()
+        .unit(g_inv_unit(j))
+        .description(
+            "Element (row, column in the name) of the true G_inv at the current pose: arm locked as one rigid body, \
+                      accelerations at the UAV CoM (SPEC 3.3); NaN if G is singular",
+        )
+}
+const fn cmd_input(vr: u32, name: &'static str, i: usize, get: fn(&P) -> f64, unit: &'static str) -> V {
+    let d = if i < 3 {
+        "Propeller speed command (clamped to range): omega1 left main, omega2 tail (signed), omega3 right main. \
+         Until first set, the plant holds the hover trim computed at initialization (start 0 is a placeholder)"
+    } else {
+        "Main-propeller tilt command about body y (clamped to range): alpha1 left, alpha3 right. \
+         Until first set, the plant holds the hover trim computed at initialization (start 0 is a placeholder)"
+    };
+    V::real(vr, name, get)
+        .input()
+        .setter(match i {
+            0 => set_cmd::<0>,
+            1 => set_cmd::<1>,
+            2 => set_cmd::<2>,
+            3 => set_cmd::<3>,
+            _ => set_cmd::<4>,
+        })
+        .start(0.0)
+        .unit(unit)
+        .description(d)
+}
+const fn q_cmd_input(vr: u32, i: usize, get: fn(&P) -> f64) -> V {
+    V::real(vr, p::ARM_Q_CMD[i], get)
+        .input()
+        .setter(match i {
+            0 => set_q_cmd::<0>,
+            1 => set_q_cmd::<1>,
+            _ => set_q_cmd::<2>,
+        })
+        .start(POSE1[i])
+        .min(-3.2)
+        .max(3.2)
+        .unit("rad")
+        .description(
+            "Joint-angle command about body +y (q = 0 hangs straight down, negative swings forward; clamped to \
+                      the joint limits). The values at initialization are the initial arm pose",
+        )
+}
+
+const GYRO: &str = "Gyro: body rate with noise (sigma 0.01 rad/s if noise_enabled), body FLU axes";
+const ACCEL: &str = "Accelerometer: specific force at the UAV CoM with noise (sigma 0.5 m/s2), body FLU axes";
+const OMEGA: &str =
+    "Measured propeller speed (noise sigma 20 rad/s): omega1 left main, omega2 tail (signed), omega3 right main";
+const ALPHA: &str = "Measured main-propeller tilt (noise sigma 0.08 rad): alpha1 left, alpha3 right";
+const POS: &str = "Measured UAV CoM position, world ENU (ideal by default)";
+const VEL: &str = "Measured UAV CoM velocity, world ENU (ideal)";
+const EUL: &str = "Measured attitude, ZYX Euler angles phi, theta, psi (ideal by default)";
+const T_POS: &str = "True UAV CoM position, world ENU";
+const T_EUL: &str = "True attitude, ZYX Euler angles (phi roll, theta pitch, psi yaw)";
+const T_OMEGA: &str = "True body rates P, Q, R";
+const T_ACC: &str = "True body angular acceleration (dP, dQ, dR) or specific force at the UAV CoM (ax, ay, az)";
+const T_Q: &str = "True joint angle";
+const T_R_OFF: &str = "Offset of the UAM CoM (vehicle + arm + payload) from the UAV CoM, body FLU axes";
+
+/// Value references of the parameters (inputs and outputs: see [`VARIABLES`]; a master should
+/// look names up in modelDescription.xml).
+pub mod vr {
+    #![allow(missing_docs)]
+    pub const ARM_ATTACHED: u32 = 77;
+    pub const PAYLOAD_MASS: u32 = 78;
+    pub const NOISE_ENABLED: u32 = 79;
+    pub const NOISE_SEED: u32 = 80;
+    pub const GRAVITY: u32 = 81;
+    pub const START_P: [u32; 3] = [82, 83, 84];
+    pub const START_THETA: u32 = 85;
+    pub const START_PSI: u32 = 86;
+    pub const INTEGRATION_STEP: u32 = 87;
+    pub const PARAMS_JSON: u32 = 88;
+}
+
+/// The variable table of `UamPlant`: the single declaration of every variable.
+/// Value reference = index.
+#[rustfmt::skip]
+pub static VARIABLES: [V; 89] = [
+    // Inputs: actuator commands (same names as the controller's outputs).
+    cmd_input(0, p::CMD_ACT[0], 0, cmd::<0>, "rad/s"),
+    cmd_input(1, p::CMD_ACT[1], 1, cmd::<1>, "rad/s"),
+    cmd_input(2, p::CMD_ACT[2], 2, cmd::<2>, "rad/s"),
+    cmd_input(3, p::CMD_ACT[3], 3, cmd::<3>, "rad"),
+    cmd_input(4, p::CMD_ACT[4], 4, cmd::<4>, "rad"),
+    // Inputs: arm and payload (from the scenario).
+    q_cmd_input(5, 0, q_cmd::<0>),
+    q_cmd_input(6, 1, q_cmd::<1>),
+    q_cmd_input(7, 2, q_cmd::<2>),
+    V::boolean(8, p::PAYLOAD_ATTACHED, |m| m.payload_attached)
+        .input()
+        .setter_bool(|m, b| { m.payload_attached = b; m.changed() })
+        .start_bool(true)
+        .description("Whether the end effector holds the payload (attach/release at any communication point; \
+                      no effect without the arm)"),
+    V::real(9, p::PAYLOAD_MASS, PlantFmu::payload_mass_now)
+        .input()
+        .setter(|m, v| { m.payload_mass_input = Some(v); m.changed() })
+        .start(1.0)
+        .min(0.0)
+        .max(20.0)
+        .unit("kg")
+        .description("Payload mass while held (a solid sphere of radius 0.05 m). Until first set it equals the parameter \
+                      payload_mass"),
+    // Outputs: sensors (same names as the controller's inputs).
+    output(10, p::SENS_GYRO[0], gyro::<0>, "rad/s", GYRO),
+    output(11, p::SENS_GYRO[1], gyro::<1>, "rad/s", GYRO),
+    output(12, p::SENS_GYRO[2], gyro::<2>, "rad/s", GYRO),
+    output(13, p::SENS_ACCEL[0], accel::<0>, "m/s2", ACCEL),
+    output(14, p::SENS_ACCEL[1], accel::<1>, "m/s2", ACCEL),
+    output(15, p::SENS_ACCEL[2], accel::<2>, "m/s2", ACCEL),
+    output(16, p::SENS_ACT[0], act::<0>, "rad/s", OMEGA),
+    output(17, p::SENS_ACT[1], act::<1>, "rad/s", OMEGA),
+    output(18, p::SENS_ACT[2], act::<2>, "rad/s", OMEGA),
+    output(19, p::SENS_ACT[3], act::<3>, "rad", ALPHA),
+    output(20, p::SENS_ACT[4], act::<4>, "rad", ALPHA),
+    output(21, p::SENS_P[0], pos::<0>, "m", POS),
+    output(22, p::SENS_P[1], pos::<1>, "m", POS),
+    output(23, p::SENS_P[2], pos::<2>, "m", POS),
+    output(24, p::SENS_V[0], vel::<0>, "m/s", VEL),
+    output(25, p::SENS_V[1], vel::<1>, "m/s", VEL),
+    output(26, p::SENS_V[2], vel::<2>, "m/s", VEL),
+    output(27, p::SENS_EULER[0], euler::<0>, "rad", EUL),
+    output(28, p::SENS_EULER[1], euler::<1>, "rad", EUL),
+    output(29, p::SENS_EULER[2], euler::<2>, "rad", EUL),
+    // Outputs: truth.
+    output(30, p::TRUTH_P[0], t_pos::<0>, "m", T_POS),
+    output(31, p::TRUTH_P[1], t_pos::<1>, "m", T_POS),
+    output(32, p::TRUTH_P[2], t_pos::<2>, "m", T_POS),
+    output(33, p::TRUTH_EULER[0], t_euler::<0>, "rad", T_EUL),
+    output(34, p::TRUTH_EULER[1], t_euler::<1>, "rad", T_EUL),
+    output(35, p::TRUTH_EULER[2], t_euler::<2>, "rad", T_EUL),
+    output(36, p::TRUTH_OMEGA[0], t_omega::<0>, "rad/s", T_OMEGA),
+    output(37, p::TRUTH_OMEGA[1], t_omega::<1>, "rad/s", T_OMEGA),
+    output(38, p::TRUTH_OMEGA[2], t_omega::<2>, "rad/s", T_OMEGA),
+    output(39, p::TRUTH_ACC[0], t_acc::<0>, "rad/s2", T_ACC),
+    output(40, p::TRUTH_ACC[1], t_acc::<1>, "rad/s2", T_ACC),
+    output(41, p::TRUTH_ACC[2], t_acc::<2>, "rad/s2", T_ACC),
+    output(42, p::TRUTH_ACC[3], t_acc::<3>, "m/s2", T_ACC),
+    output(43, p::TRUTH_ACC[4], t_acc::<4>, "m/s2", T_ACC),
+    output(44, p::TRUTH_ACC[5], t_acc::<5>, "m/s2", T_ACC),
+    output(45, p::TRUTH_Q[0], t_q::<0>, "rad", T_Q),
+    output(46, p::TRUTH_Q[1], t_q::<1>, "rad", T_Q),
+    output(47, p::TRUTH_Q[2], t_q::<2>, "rad", T_Q),
+    output(48, p::TRUTH_R_OFF[0], t_r_off::<0>, "m", T_R_OFF),
+    output(49, p::TRUTH_R_OFF[1], t_r_off::<1>, "m", T_R_OFF),
+    output(50, p::TRUTH_R_OFF[2], t_r_off::<2>, "m", T_R_OFF),
+    output(51, p::TRUTH_MASS, |m| m.truth.mass, "kg", "Total mass of vehicle, arm and held payload"),
+    g_inv_var(52, 0, 0, t_g_inv::<0, 0>),
+    g_inv_var(53, 0, 1, t_g_inv::<0, 1>),
+    g_inv_var(54, 0, 2, t_g_inv::<0, 2>),
+    g_inv_var(55, 0, 3, t_g_inv::<0, 3>),
+    g_inv_var(56, 0, 4, t_g_inv::<0, 4>),
+    g_inv_var(57, 1, 0, t_g_inv::<1, 0>),
+    g_inv_var(58, 1, 1, t_g_inv::<1, 1>),
+    g_inv_var(59, 1, 2, t_g_inv::<1, 2>),
+    g_inv_var(60, 1, 3, t_g_inv::<1, 3>),
+    g_inv_var(61, 1, 4, t_g_inv::<1, 4>),
+    g_inv_var(62, 2, 0, t_g_inv::<2, 0>),
+    g_inv_var(63, 2, 1, t_g_inv::<2, 1>),
+    g_inv_var(64, 2, 2, t_g_inv::<2, 2>),
+    g_inv_var(65, 2, 3, t_g_inv::<2, 3>),
+    g_inv_var(66, 2, 4, t_g_inv::<2, 4>),
+    g_inv_var(67, 3, 0, t_g_inv::<3, 0>),
+    g_inv_var(68, 3, 1, t_g_inv::<3, 1>),
+    g_inv_var(69, 3, 2, t_g_inv::<3, 2>),
+    g_inv_var(70, 3, 3, t_g_inv::<3, 3>),
+    g_inv_var(71, 3, 4, t_g_inv::<3, 4>),
+    g_inv_var(72, 4, 0, t_g_inv::<4, 0>),
+    g_inv_var(73, 4, 1, t_g_inv::<4, 1>),
+    g_inv_var(74, 4, 2, t_g_inv::<4, 2>),
+    g_inv_var(75, 4, 3, t_g_inv::<4, 3>),
+    g_inv_var(76, 4, 4, t_g_inv::<4, 4>),
+    // Parameters.
+    V::boolean(vr::ARM_ATTACHED, "arm_attached", |m| m.arm_attached)
+        .parameter()
+        .setter_bool(|m, b| { m.arm_attached = b; m.changed() })
+        .start_bool(true)
+        .description("true: the UAM (vehicle + 3-DoF arm); false: the bare UAV (no arm, no payload)"),
+    V::real(vr::PAYLOAD_MASS, "payload_mass", |m| m.payload_mass)
+        .parameter()
+        .setter(|m, v| { m.payload_mass = v; m.changed() })
+        .start(1.0)
+        .min(0.0)
+        .max(20.0)
+        .unit("kg")
+        .description("Payload mass at initialization (used for the initial hover trim and held until payload.mass is set)"),
+    V::boolean(vr::NOISE_ENABLED, "noise_enabled", |m| m.noise_enabled)
+        .parameter()
+        .setter_bool(|m, b| { m.noise_enabled = b; m.changed() })
+        .start_bool(true)
+        .description("Gaussian sensor noise (paper section 5 values) on or off"),
+    V::integer(vr::NOISE_SEED, "noise_seed", |m| m.noise_seed)
+        .parameter()
+        .setter_int(|m, n| { m.noise_seed = n; m.changed() })
+        .start_int(1)
+        .min_int(0)
+        .max_int(i32::MAX)
+        .description("Seed of the noise generator: the same seed gives bit-identical runs"),
+    V::real(vr::GRAVITY, "gravity", |m| m.gravity)
+        .parameter()
+        .setter(|m, v| { m.gravity = v; m.changed() })
+        .start(G0)
+        .min(0.0)
+        .max(30.0)
+        .unit("m/s2")
+        .description("Gravity magnitude, acting along -Up"),
+    V::real(vr::START_P[0], "start.pE", start_p::<0>)
+        .parameter()
+        .setter(set_start_p::<0>)
+        .min(-1e4)
+        .max(1e4)
+        .start(0.0)
+        .unit("m")
+        .description("Start position of the UAV CoM, East"),
+    V::real(vr::START_P[1], "start.pN", start_p::<1>)
+        .parameter()
+        .setter(set_start_p::<1>)
+        .min(-1e4)
+        .max(1e4)
+        .start(0.0)
+        .unit("m")
+        .description("Start position of the UAV CoM, North"),
+    V::real(vr::START_P[2], "start.pU", start_p::<2>)
+        .parameter()
+        .setter(set_start_p::<2>)
+        .min(-1e4)
+        .max(1e4)
+        .start(2.0)
+        .unit("m")
+        .description("Start position of the UAV CoM, Up"),
+    V::real(vr::START_THETA, "start.theta", |m| m.start_theta)
+        .parameter()
+        .setter(|m, v| { m.start_theta = v; m.changed() })
+        .start(0.0)
+        .min(-1.5)
+        .max(1.5)
+        .unit("rad")
+        .description("Start pitch; the plant starts at rest in hover trim (the trim roll angle is computed)"),
+    V::real(vr::START_PSI, "start.psi", |m| m.start_psi)
+        .parameter()
+        .setter(|m, v| { m.start_psi = v; m.changed() })
+        .start(0.0)
+        .min(-1e3)
+        .max(1e3)
+        .unit("rad")
+        .description("Start yaw (0 = nose East)"),
+    V::real(vr::INTEGRATION_STEP, "integration_step", |m| m.integration_step)
+        .parameter()
+        .setter(|m, v| { m.integration_step = v; m.changed() })
+        .start(1e-3)
+        .min(1e-6)
+        .max(1e-3)
+        .unit("s")
+        .description("Fixed internal RK4 step, independent of the communication step (a step that is not a multiple \
+                      ends with one shorter RK4 step)"),
+    V::string(vr::PARAMS_JSON, "params_json", |m| m.params_json.as_c_str())
+        .parameter()
+        .setter_str(|m, s| {
+            let text = s.to_str().map_err(|e| format!("params_json: {e}"))?;
+            if !text.is_empty() {
+                serde_json::from_str::<PlantParams>(text).map_err(|e| format!("params_json: {e}"))?;
+            }
+            m.params_json = s.to_owned();
+            m.changed()
+        })
+        .start_str("")
+        .description("Optional PlantParams as JSON (geometry, actuators, arm, sensor sigmas; missing fields keep their \
+                      defaults). The named parameters above override the fields they name"),
+];
+
+/// The description attribute of `UamPlant`.
+pub const DESCRIPTION: &str = "Navig8 tilt-rotor UAV with a 3-DoF planar arm and a payload (floating-base multibody \
+    dynamics, first-order motors and tilt servos, joint servo, seeded sensor noise, ground truth incl. true G^-1); \
+    fixed-step RK4 inside any communication step. Design notes: documentation/design.md";
+
+impl Fmi2Model for PlantFmu {
+    const MODEL_NAME: &'static str = "UamPlant";
+    const MODEL_IDENTIFIER: &'static str = "UamPlant";
+    const GUID: &'static str = "{8e41c2d9-7a3b-4f06-b5e8-29d1f4a6c072}";
+    const DESCRIPTION: &'static str = DESCRIPTION;
+    const VERSION: Option<&'static str> = Some(env!("CARGO_PKG_VERSION"));
+    const DEFAULT_START_TIME: Option<f64> = Some(0.0);
+    const DEFAULT_STOP_TIME: Option<f64> = Some(35.0);
+    const DEFAULT_STEP_SIZE: Option<f64> = Some(uam_core::controller::DEFAULT_SAMPLE_PERIOD);
+    const CAN_HANDLE_VARIABLE_STEP: bool = true;
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn units() -> &'static [UnitDef] {
+        &units::PLANT
+    }
+
+    fn instantiate(_resource_location: Option<&str>) -> Result<Self, String> {
+        let d = PlantParams::default();
+        let mut m = PlantFmu {
+            arm_attached: true,
+            payload_mass: 1.0,
+            noise_enabled: true,
+            noise_seed: 1,
+            gravity: G0,
+            start_p: [0.0, 0.0, 2.0],
+            start_theta: 0.0,
+            start_psi: 0.0,
+            integration_step: 1e-3,
+            params_json: CString::default(),
+            cmd: [0.0; 5],
+            cmd_given: [false; 5],
+            q_cmd: POSE1,
+            payload_attached: true,
+            payload_mass_input: None,
+            plant: Plant::new_trimmed(d, Vector3::new(0.0, 0.0, 2.0), Vector3::from(POSE1), 0.0, 0.0)
+                .map_err(|e| format!("default plant: {e}"))?
+                .0,
+            truth: TruthOutputs::default(),
+            initialized: false,
+        };
+        m.plant = m.build()?;
+        m.truth = TruthOutputs::of(&m.plant);
+        Ok(m)
+    }
+
+    fn exit_initialization_mode(&mut self, _log: &Logger) -> Result<(), String> {
+        self.plant = self.build()?;
+        self.truth = TruthOutputs::of(&self.plant);
+        // Commands the master did not set read back as the trim the plant holds.
+        let held = self.plant.inputs().actuator_cmd.to_array();
+        for ((c, given), h) in self.cmd.iter_mut().zip(self.cmd_given).zip(held) {
+            if !given {
+                *c = h;
+            }
+        }
+        self.initialized = true;
+        Ok(())
+    }
+
+    /// Applies the held inputs and advances the plant by `h`: whole internal RK4 steps plus,
+    /// if `h` is not a multiple of the internal step, one shorter final RK4 step, so the plant
+    /// lands exactly on `t + h`. Sensors and truth are sampled at the end.
+    fn do_step(&mut self, _current_time: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
+        let inputs = PlantInputs {
+            actuator_cmd: Actuators::from_array(self.cmd),
+            q_cmd: self.q_cmd,
+            payload_attached: self.payload_attached,
+            payload_mass: self.payload_mass_now(),
+            ..*self.plant.inputs()
+        };
+        self.plant
+            .set_inputs(&inputs)
+            .map_err(|e| StepError::Error(e.to_string()))?;
+        match self.plant.advance(h) {
+            Ok(()) => {}
+            Err(PlantError::Diverged) => {
+                return Err(StepError::Terminate(
+                    "the plant state became non-finite (vehicle lost); the state is rolled back to the step's start"
+                        .to_owned(),
+                ))
+            }
+            Err(e) => return Err(StepError::Error(e.to_string())),
+        }
+        self.truth = TruthOutputs::of(&self.plant);
+        Ok(())
+    }
+}

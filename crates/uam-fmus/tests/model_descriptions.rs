@@ -1,0 +1,54 @@
+//! The committed `fmu/<Model>/modelDescription.xml` must equal the generator's output.
+//!
+//! After changing a variable table: `UAM_BLESS=1 cargo test -p uam-fmus --test
+//! model_descriptions` rewrites the files (and change the model's GUID if value references,
+//! names, types or causalities changed).
+
+use std::path::PathBuf;
+
+use uam_fmi::xml::model_description;
+use uam_fmi::Fmi2Model;
+use uam_fmus::{ControllerFmu, PlantFmu};
+
+fn check<M: Fmi2Model>() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fmu")
+        .join(M::MODEL_NAME)
+        .join("modelDescription.xml");
+    let generated = model_description::<M>();
+    if std::env::var_os("UAM_BLESS").is_some_and(|v| v == "1") {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, &generated).unwrap();
+        eprintln!("wrote {}", path.display());
+        return;
+    }
+    let committed = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (generate it with UAM_BLESS=1)", path.display()));
+    if committed != generated {
+        let line = committed
+            .lines()
+            .zip(generated.lines())
+            .position(|(a, b)| a != b)
+            .unwrap_or_else(|| committed.lines().count().min(generated.lines().count()));
+        panic!(
+            "{} differs from the generator at line {}:\n  committed: {}\n  generated: {}\n\
+             Regenerate with `UAM_BLESS=1 cargo test -p uam-fmus --test model_descriptions` \
+             (and change {}'s GUID if the interface changed).",
+            path.display(),
+            line + 1,
+            committed.lines().nth(line).unwrap_or("<end of file>"),
+            generated.lines().nth(line).unwrap_or("<end of file>"),
+            M::MODEL_NAME,
+        );
+    }
+}
+
+#[test]
+fn controller_model_description_is_committed() {
+    check::<ControllerFmu>();
+}
+
+#[test]
+fn plant_model_description_is_committed() {
+    check::<PlantFmu>();
+}

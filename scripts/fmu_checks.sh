@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# FMU checks outside Rust (issue 4):
+#  1. a venv at ${UAM_VENV:-.venv} with examples/requirements.txt (pinned fmpy, fmu-manipulation-toolbox);
+#  2. UamController.fmu and UamPlant.fmu packaged from the release cdylibs;
+#  3. `fmpy validate` and `fmutool -input X.fmu -check` report no problems;
+#  4. `nm -D` shows all 34 FMI 2.0 Co-Simulation functions;
+#  5. the zip has modelDescription.xml at its root, binaries/linux64/<modelIdentifier>.so and
+#     documentation/index.html;
+#  6. examples/fmpy_cosim.py flies the helix with uam-adaptive and matches `uam run helix
+#     --config uam-adaptive` on every column: with the native run's scenario inputs
+#     (--inputs-from) within 1e-9 absolute (in practice bit-identical); with the scenario
+#     formulas re-evaluated in Python (libm vs glibc sin/cos may differ by an ulp) within
+#     1e-9 relative.
+# Output goes to ${UAM_FMU_CHECKS_OUT:-<target>/fmu-checks}. Ends with "fmu-checks: N passed, M failed".
+set -uo pipefail
+cd "$(dirname "$0")/.."
+
+venv="${UAM_VENV:-.venv}"
+target="${CARGO_TARGET_DIR:-target}"
+out="${UAM_FMU_CHECKS_OUT:-$target/fmu-checks}"
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); echo "ok   $*"; }
+bad() { failed=$((failed + 1)); echo "FAIL $*"; }
+die() { echo "fmu-checks: $*" >&2; echo "fmu-checks: $passed passed, $((failed + 1)) failed"; exit 1; }
+
+# 1. The venv.
+if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy, fmu_manipulation_toolbox' 2>/dev/null; then
+    echo "creating the venv $venv"
+    python3 -m venv "$venv" || die "python3 -m venv failed (apt install python3-venv)"
+    "$venv/bin/pip" install -q --disable-pip-version-check -r examples/requirements.txt || die "pip install failed"
+fi
+py="$venv/bin/python"
+
+# 2. Build and package.
+rm -rf "$out"
+mkdir -p "$out"
+cargo build --release -q -p fmu-controller -p fmu-plant -p uam --bin uam || die "cargo build failed"
+cargo run --release -q -p uam-fmus --example write_fmus -- "$out/fmu" || die "packaging failed"
+fmus=("$out/fmu/UamController.fmu" "$out/fmu/UamPlant.fmu")
+
+FUNCTIONS="fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset
+fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean
+fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives
+fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus
+fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus"
+[ "$(echo $FUNCTIONS | wc -w)" -eq 34 ] || die "the list of FMI functions is not 34 long"
+
+for fmu in "${fmus[@]}"; do
+    name=$(basename "$fmu" .fmu)
+
+    # 3. Validators.
+    v=$("$venv/bin/fmpy" validate "$fmu" 2>&1)
+    if [ $? -eq 0 ] && [ "$v" = "No problems found." ]; then ok "$name: fmpy validate"; else bad "$name: fmpy validate: $v"; fi
+    v=$("$venv/bin/fmutool" -input "$fmu" -check 2>&1)
+    rc=$?
+    # Every line is INFO, and both the conformity and the semantic check passed.
+    if [ $rc -eq 0 ] && ! echo "$v" | grep -qv '^INFO' && echo "$v" | grep -q 'compliant with FMI-2.0' \
+        && echo "$v" | grep -q 'No semantic error'; then
+        ok "$name: fmutool -check"
+    else
+        bad "$name: fmutool -check (rc $rc): $v"
+    fi
+
+    # 4./5. Zip layout and exported symbols.
+    unpacked="$out/unpacked/$name"
+    layout=$("$py" - "$fmu" "$unpacked" <<'EOF'
+import sys, zipfile
+import xml.etree.ElementTree as ET
+fmu, dest = sys.argv[1:]
+z = zipfile.ZipFile(fmu)
+names = set(z.namelist())
+mid = ET.fromstring(z.read("modelDescription.xml")).find("CoSimulation").get("modelIdentifier")
+lib = f"binaries/linux64/{mid}.so"
+missing = [n for n in ("modelDescription.xml", lib, "documentation/index.html") if n not in names]
+if missing:
+    sys.exit(f"missing {missing} in {sorted(names)}")
+z.extract(lib, dest)
+print(f"{dest}/{lib}")
+EOF
+    )
+    if [ $? -eq 0 ]; then ok "$name: zip layout (modelDescription.xml, ${layout#$unpacked/})"; else bad "$name: zip layout: $layout"; continue; fi
+    exported=$(nm -D --defined-only "$layout" | awk '{print $3}')
+    missing=""
+    for f in $FUNCTIONS; do
+        echo "$exported" | grep -qx "$f" || missing="$missing $f"
+    done
+    if [ -z "$missing" ]; then ok "$name: nm -D shows all 34 fmi2 functions"; else bad "$name: missing symbols:$missing"; fi
+done
+
+# 6. fmpy co-simulation against the native run.
+native="$out/native/helix_uam-adaptive.csv"
+"$target/release/uam" run helix --config uam-adaptive --out "$out/native" >/dev/null || die "uam run failed"
+if "$py" examples/fmpy_cosim.py --fmus "$out/fmu" --scenario helix --config uam-adaptive \
+    --inputs-from "$native" --columns-from "$native" --out "$out/fmpy/helix_uam-adaptive.csv" \
+    && python3 scripts/compare_csv.py "$native" "$out/fmpy/helix_uam-adaptive.csv" --tol 1e-9; then
+    ok "fmpy co-simulation (native scenario inputs) == uam run, <= 1e-9 on every column"
+else
+    bad "fmpy co-simulation (native scenario inputs) vs uam run"
+fi
+if "$py" examples/fmpy_cosim.py --fmus "$out/fmu" --scenario helix --config uam-adaptive \
+    --columns-from "$native" --out "$out/fmpy/helix_uam-adaptive_formulas.csv" \
+    && python3 scripts/compare_csv.py "$native" "$out/fmpy/helix_uam-adaptive_formulas.csv" --tol 1e-9 --relative; then
+    ok "fmpy co-simulation (scenario formulas in Python) == uam run, <= 1e-9 relative"
+else
+    bad "fmpy co-simulation (scenario formulas in Python) vs uam run"
+fi
+
+echo "fmu-checks: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

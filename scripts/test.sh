@@ -1,6 +1,18 @@
 #!/usr/bin/env bash
 # Runs every test of the project. This is the README's test command and what
 # .ci/run calls. Heavy tests are built in release.
+#
+# Needs, beyond the Rust toolchain: libclang (the FMU import tests), valgrind and
+# a C/C++ compiler (the C-ABI host tests), python3-venv (fmpy). One-time setup:
+# `scripts/setup-test-env.sh` (as root for the system packages); this script
+# runs it too and stops with a clear message if something is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+scripts/setup-test-env.sh
+# Every Rust test: plant physics, controller, closed loop and acceptance, FMI
+# harness, FMU co-simulation through the `fmi` crate, C API with C/C++ hosts.
 cargo test --workspace --release
+# Outside Rust: fmpy/fmutool validation, exported symbols, zip layout, the fmpy
+# co-simulation against the native run.
+scripts/fmu_checks.sh

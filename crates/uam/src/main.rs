@@ -75,6 +75,11 @@ enum Command {
     },
     /// Check the paper's Table 1/2 structure of G⁻¹ in our model.
     Effectiveness,
+    /// Write `DIR/UamController.fmu` and `DIR/UamPlant.fmu`.
+    Fmu {
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 fn write_run(out: &Path, r: &RunResult) -> Result<(), String> {
@@ -157,7 +162,18 @@ fn real_main(cli: Cli) -> Result<(), String> {
             write_summary(&sup_dir.join("summary.json"), &sup_summary).map_err(|e| e.to_string())?;
             println!("\n## Supplementary uam-adaptive runs (robustness; the paper's raw KF values)\n");
             print!("{}", uam::paper::supplementary_table(&specs, &sup_summary));
-            println!("\nWritten to {}", out.display());
+            let (c, p) = write_fmus(&out)?;
+            println!(
+                "\nWritten to {} (with {} and {})",
+                out.display(),
+                c.display(),
+                p.display()
+            );
+            Ok(())
+        }
+        Command::Fmu { out } => {
+            let (c, p) = write_fmus(&out)?;
+            println!("{}\n{}", c.display(), p.display());
             Ok(())
         }
         Command::Effectiveness => {
@@ -166,6 +182,16 @@ fn real_main(cli: Cli) -> Result<(), String> {
             Ok(())
         }
     }
+}
+
+/// Package the FMUs from the shared libraries cargo built next to this binary.
+fn write_fmus(out: &Path) -> Result<(PathBuf, PathBuf), String> {
+    uam_fmus::write_fmus(out).map_err(|e| {
+        format!(
+            "writing the FMUs to {}: {e} (build the workspace first: `cargo build --release`)",
+            out.display()
+        )
+    })
 }
 
 /// Runs are independent and deterministic: run them on all cores.

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# One-time setup of what the tests need beyond the Rust toolchain:
+#  - libclang (the `fmi` crate, used only by the FMU import tests, runs bindgen),
+#  - valgrind and a C/C++ compiler (the C-ABI host tests),
+#  - a Python venv with pinned fmpy / fmu-manipulation-toolbox (FMU validation, fmpy co-simulation).
+# Idempotent; the system packages need root (CI runs as root).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+need=()
+ldconfig -p 2>/dev/null | grep -q 'libclang[-.0-9]*\.so' || need+=(libclang-dev)
+command -v valgrind >/dev/null || need+=(valgrind)
+command -v cc >/dev/null || need+=(gcc)
+command -v c++ >/dev/null || need+=(g++)
+python3 -c 'import venv, ensurepip' 2>/dev/null || need+=(python3-venv)
+if [ ${#need[@]} -gt 0 ]; then
+    if [ "$(id -u)" -ne 0 ]; then
+        echo "missing system packages: ${need[*]} (run this script as root, or install them)" >&2
+        exit 1
+    fi
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq "${need[@]}" >/dev/null
+fi
+
+venv="${UAM_VENV:-.venv}"
+if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy' 2>/dev/null; then
+    python3 -m venv "$venv"
+    "$venv/bin/pip" install -q --disable-pip-version-check -r examples/requirements.txt
+fi

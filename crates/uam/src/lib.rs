@@ -12,4 +12,5 @@ pub mod metrics;
 pub mod output;
 pub mod paper;
 pub mod plots;
+pub mod ports_doc;
 pub mod runner;

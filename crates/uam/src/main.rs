@@ -75,6 +75,8 @@ enum Command {
     },
     /// Check the paper's Table 1/2 structure of G⁻¹ in our model.
     Effectiveness,
+    /// Print the FMUs' variables (ports, parameters) as Markdown tables.
+    Ports,
     /// Write `DIR/UamController.fmu` and `DIR/UamPlant.fmu`.
     Fmu {
         #[arg(long)]
@@ -169,6 +171,10 @@ fn real_main(cli: Cli) -> Result<(), String> {
                 c.display(),
                 p.display()
             );
+            Ok(())
+        }
+        Command::Ports => {
+            print!("{}", uam::ports_doc::markdown());
             Ok(())
         }
         Command::Fmu { out } => {

@@ -10,6 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/setup-test-env.sh
+# The controller core builds without std (no_std + libm).
+cargo build --release -p uam-core --no-default-features
 # Every Rust test: plant physics, controller, closed loop and acceptance, FMI
 # harness, FMU co-simulation through the `fmi` crate, C API with C/C++ hosts.
 cargo test --workspace --release

@@ -18,3 +18,6 @@ cargo test --workspace --release
 # Outside Rust: fmpy/fmutool validation, exported symbols, zip layout, the fmpy
 # co-simulation against the native run.
 scripts/fmu_checks.sh
+# The closed loop as a system in other engines: UamScenario.fmu, the SSP file in
+# fmpy and libcosim, the fmucontainer FMU (issue 6).
+scripts/ssp_checks.sh

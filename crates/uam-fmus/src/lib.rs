@@ -1,11 +1,15 @@
-//! # uam-fmus — the controller and the plant as FMI 2.0 Co-Simulation models
+//! # uam-fmus — the controller, the plant and the scenario as FMI 2.0 Co-Simulation models
 //!
-//! Two models on the [`uam_fmi`] harness, each declared once in its variable table:
+//! Three models on the [`uam_fmi`] harness, each declared once in its variable table:
 //!
 //! | model | type | shared library (cdylib crate) | FMU |
 //! |---|---|---|---|
 //! | the adaptive INDI controller | [`ControllerFmu`] | `crates/fmu-controller` → `libfmu_controller.so` | `UamController.fmu` |
 //! | vehicle + arm + payload | [`PlantFmu`] | `crates/fmu-plant` → `libfmu_plant.so` | `UamPlant.fmu` |
+//! | the scenario player (step / helix) | [`ScenarioFmu`] | `crates/fmu-scenario` → `libfmu_scenario.so` | `UamScenario.fmu` |
+//!
+//! [`ssp`] builds the SSP 1.0 system `UamSystem.ssp` of the three (and the `fmucontainer`
+//! description of the same system) from the tables; [`write_scenario_fmu`] packages the third FMU.
 //!
 //! Every connected port name comes from [`uam_core::ports`], so the plant's outputs and the
 //! controller's inputs (and vice versa) match by name. The semantics (timing, initial trim,
@@ -19,6 +23,8 @@
 
 pub mod controller;
 pub mod plant;
+pub mod scenario;
+pub mod ssp;
 pub mod units;
 
 use std::io;
@@ -26,12 +32,19 @@ use std::path::{Path, PathBuf};
 
 pub use controller::ControllerFmu;
 pub use plant::PlantFmu;
+pub use scenario::ScenarioFmu;
 use uam_fmi::package::{locate_cdylib, write_fmu};
 
 /// The controller FMU's design notes (`documentation/design.md`).
 pub const CONTROLLER_DESIGN: &str = include_str!("../doc/controller.md");
 /// The plant FMU's design notes (`documentation/design.md`).
 pub const PLANT_DESIGN: &str = include_str!("../doc/plant.md");
+/// The scenario FMU's design notes (`documentation/design.md`).
+pub const SCENARIO_DESIGN: &str = include_str!("../doc/scenario.md");
+/// Cargo library name of the scenario's cdylib crate (`crates/fmu-scenario`).
+pub const SCENARIO_LIB: &str = "fmu_scenario";
+/// File name of the scenario FMU.
+pub const SCENARIO_FMU: &str = "UamScenario.fmu";
 
 /// Cargo library name of the controller's cdylib crate (`crates/fmu-controller`).
 pub const CONTROLLER_LIB: &str = "fmu_controller";
@@ -68,6 +81,21 @@ pub fn write_fmus_from(out_dir: &Path, controller_lib: &Path, plant_lib: &Path) 
     Ok((controller, plant))
 }
 
+/// Writes `out_dir/UamScenario.fmu` (creating `out_dir`) from the cdylib
+/// `libfmu_scenario.so` cargo built next to the running executable (build it first, e.g.
+/// `cargo build -p fmu-scenario`) and returns its path.
+pub fn write_scenario_fmu(out_dir: &Path) -> io::Result<PathBuf> {
+    write_scenario_fmu_from(out_dir, &locate_cdylib(SCENARIO_LIB)?)
+}
+
+/// [`write_scenario_fmu`] with an explicit shared library.
+pub fn write_scenario_fmu_from(out_dir: &Path, scenario_lib: &Path) -> io::Result<PathBuf> {
+    std::fs::create_dir_all(out_dir)?;
+    let path = out_dir.join(SCENARIO_FMU);
+    write_fmu::<ScenarioFmu>(&path, scenario_lib, &[("design.md", SCENARIO_DESIGN.as_bytes())])?;
+    Ok(path)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -77,6 +105,7 @@ mod tests {
     fn the_tables_are_valid() {
         uam_fmi::validate_table::<ControllerFmu>();
         uam_fmi::validate_table::<PlantFmu>();
+        uam_fmi::validate_table::<ScenarioFmu>();
     }
 
     fn vr_is_index<M: Fmi2Model>() {
@@ -89,6 +118,7 @@ mod tests {
     fn value_references_are_indices() {
         vr_is_index::<ControllerFmu>();
         vr_is_index::<PlantFmu>();
+        vr_is_index::<ScenarioFmu>();
     }
 
     /// Every controller input named like a plant output is fed by it and vice versa; the

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use uam_fmi::xml::model_description;
 use uam_fmi::Fmi2Model;
-use uam_fmus::{ControllerFmu, PlantFmu};
+use uam_fmus::{ControllerFmu, PlantFmu, ScenarioFmu};
 
 fn check<M: Fmi2Model>() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -51,4 +51,9 @@ fn controller_model_description_is_committed() {
 #[test]
 fn plant_model_description_is_committed() {
     check::<PlantFmu>();
+}
+
+#[test]
+fn scenario_model_description_is_committed() {
+    check::<ScenarioFmu>();
 }

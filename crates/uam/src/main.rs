@@ -75,6 +75,12 @@ enum Command {
     },
     /// Check the paper's Table 1/2 structure of G⁻¹ in our model.
     Effectiveness,
+    /// Write the three FMUs, `DIR/UamSystem.ssp` (SSP 1.0, connected by name, a
+    /// parameter set per configuration) and `DIR/UamSystem.json` (fmucontainer).
+    Ssp {
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Print the FMUs' variables (ports, parameters) as Markdown tables.
     Ports,
     /// Write `DIR/UamController.fmu` and `DIR/UamPlant.fmu`.
@@ -171,6 +177,23 @@ fn real_main(cli: Cli) -> Result<(), String> {
                 c.display(),
                 p.display()
             );
+            Ok(())
+        }
+        Command::Ssp { out } => {
+            let (c, p) = write_fmus(&out)?;
+            let err = |e: std::io::Error| format!("writing to {}: {e}", out.display());
+            let s = uam_fmus::write_scenario_fmu(&out).map_err(err)?;
+            let ssp = uam_fmus::ssp::write_uam_ssp(&out).map_err(err)?;
+            let json = out.join("UamSystem.json");
+            let text = uam_fmus::ssp::container_description(
+                &uam_fmus::ssp::uam_components(&out),
+                &uam_fmus::ssp::DEFAULT_BINDINGS,
+                uam_core::controller::DEFAULT_SAMPLE_PERIOD,
+            )?;
+            std::fs::write(&json, text).map_err(err)?;
+            for f in [s, c, p, ssp, json] {
+                println!("{}", f.display());
+            }
             Ok(())
         }
         Command::Ports => {

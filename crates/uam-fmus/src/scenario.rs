@@ -1,0 +1,339 @@
+//! `UamScenario`: the paper's manoeuvres ([`uam_core::scenario::Scenario`], the same code
+//! `uam run` uses) as an FMI 2.0 Co-Simulation model without inputs. Its outputs carry the
+//! port names of [`uam_core::ports`], the names `UamController` and `UamPlant` take as
+//! inputs. The design notes shipped in the FMU are in [`crate::SCENARIO_DESIGN`].
+
+use serde::{Deserialize, Serialize};
+use uam_core::ports as p;
+use uam_core::scenario::{Scenario, ScenarioKind, ScenarioSample};
+use uam_fmi::{Fmi2Model, Logger, ScalarVariable, StepError, UnitDef};
+
+use crate::units;
+
+/// Values of the Integer parameter `scenario`.
+pub mod kind {
+    /// Paper §5.1: position and attitude steps.
+    pub const STEP: i32 = 0;
+    /// Paper §5.2: helical turn climb.
+    pub const HELIX: i32 = 1;
+}
+
+/// The scenario FMU: the scenario's parameters, the start time and the current sample.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ScenarioFmu {
+    scenario: Scenario,
+    t_start: f64,
+    sample: ScenarioSample,
+}
+
+impl ScenarioFmu {
+    /// The scenario the current parameters define.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// After a parameter changed: outputs show `sample(t_start)`.
+    fn changed(&mut self) -> Result<(), String> {
+        self.sample = self.scenario.sample(self.t_start);
+        Ok(())
+    }
+
+    /// The outputs at the end of a step: `sample(t)`.
+    fn advance_to(&mut self, t: f64) {
+        self.sample = self.scenario.sample(t);
+    }
+
+    fn set_kind(&mut self, n: i32) -> Result<(), String> {
+        let kind = match n {
+            kind::STEP => ScenarioKind::Step,
+            kind::HELIX => ScenarioKind::Helix,
+            _ => return Err(format!("scenario: {n} is neither 0 (step) nor 1 (helix)")),
+        };
+        self.scenario.kind = kind;
+        self.scenario.t_end = Scenario::of_kind(kind).t_end;
+        self.changed()
+    }
+}
+
+type S = ScenarioFmu;
+type V = ScalarVariable<S>;
+
+fn ref_p<const I: usize>(m: &S) -> f64 {
+    m.sample.p_enu[I]
+}
+fn ref_v<const I: usize>(m: &S) -> f64 {
+    m.sample.v_enu[I]
+}
+fn ref_a<const I: usize>(m: &S) -> f64 {
+    m.sample.a_enu[I]
+}
+fn q_cmd<const I: usize>(m: &S) -> f64 {
+    m.sample.q_cmd[I]
+}
+fn start_p<const I: usize>(m: &S) -> f64 {
+    m.scenario.start[I]
+}
+fn set_start_p<const I: usize>(m: &mut S, v: f64) -> Result<(), String> {
+    m.scenario.start[I] = v;
+    m.changed()
+}
+fn step_time<const I: usize>(m: &S) -> f64 {
+    m.scenario.step_times[I]
+}
+fn set_step_time<const I: usize>(m: &mut S, v: f64) -> Result<(), String> {
+    m.scenario.step_times[I] = v;
+    m.changed()
+}
+fn step_size<const I: usize>(m: &S) -> f64 {
+    m.scenario.step_sizes[I]
+}
+fn set_step_size<const I: usize>(m: &mut S, v: f64) -> Result<(), String> {
+    m.scenario.step_sizes[I] = v;
+    m.changed()
+}
+fn helix<const I: usize>(m: &S) -> f64 {
+    m.scenario.helix[I]
+}
+fn set_helix<const I: usize>(m: &mut S, v: f64) -> Result<(), String> {
+    m.scenario.helix[I] = v;
+    m.changed()
+}
+
+const fn output(vr: u32, name: &'static str, get: fn(&S) -> f64, unit: &'static str, d: &'static str) -> V {
+    V::real(vr, name, get).output().unit(unit).description(d)
+}
+#[allow(clippy::too_many_arguments)]
+const fn param(
+    vr: u32,
+    name: &'static str,
+    get: fn(&S) -> f64,
+    set: fn(&mut S, f64) -> Result<(), String>,
+    start: f64,
+    min: f64,
+    max: f64,
+    unit: &'static str,
+    d: &'static str,
+) -> V {
+    V::real(vr, name, get)
+        .parameter()
+        .setter(set)
+        .start(start)
+        .min(min)
+        .max(max)
+        .unit(unit)
+        .description(d)
+}
+
+const REF_P: &str = "Position reference, world ENU (to UamController)";
+const REF_V: &str = "Reference velocity, world ENU (to UamController; zero in the step test)";
+const REF_A: &str = "Reference acceleration, world ENU (to UamController; zero in the step test)";
+const Q_CMD: &str = "Arm joint-angle command (to UamPlant): Pose 1 until arm.t0, then a cosine to Pose 2 and back";
+const STEP_T: &str = "Step test: time of this step";
+const STEP_D: &str = "Step test: size of this step (added to the start position; pitch and yaw from 0)";
+
+/// Value references of the parameters.
+pub mod vr {
+    #![allow(missing_docs)]
+    pub const SCENARIO: u32 = 16;
+    pub const PAYLOAD_MASS: u32 = 17;
+    pub const START_P: [u32; 3] = [18, 19, 20];
+    pub const STEP_TIMES: [u32; 5] = [21, 22, 23, 24, 25];
+    pub const STEP_SIZES: [u32; 5] = [26, 27, 28, 29, 30];
+    pub const HELIX: [u32; 3] = [31, 32, 33];
+    pub const ARM_T0: u32 = 34;
+    pub const ARM_W: u32 = 35;
+}
+
+/// The variable table of `UamScenario`: the single declaration of every variable.
+/// Value reference = index.
+#[rustfmt::skip]
+pub static VARIABLES: [V; 36] = [
+    // Outputs to the controller.
+    output(0, p::REF_P[0], ref_p::<0>, "m", REF_P),
+    output(1, p::REF_P[1], ref_p::<1>, "m", REF_P),
+    output(2, p::REF_P[2], ref_p::<2>, "m", REF_P),
+    output(3, p::REF_THETA, |m| m.sample.theta, "rad", "Pitch command theta (negative = nose up)"),
+    output(4, p::REF_PSI, |m| m.sample.psi, "rad", "Yaw command psi (not wrapped; psi = 0 is nose East)"),
+    output(5, p::REF_V[0], ref_v::<0>, "m/s", REF_V),
+    output(6, p::REF_V[1], ref_v::<1>, "m/s", REF_V),
+    output(7, p::REF_V[2], ref_v::<2>, "m/s", REF_V),
+    output(8, p::REF_A[0], ref_a::<0>, "m/s2", REF_A),
+    output(9, p::REF_A[1], ref_a::<1>, "m/s2", REF_A),
+    output(10, p::REF_A[2], ref_a::<2>, "m/s2", REF_A),
+    // Outputs to the plant.
+    output(11, p::ARM_Q_CMD[0], q_cmd::<0>, "rad", Q_CMD),
+    output(12, p::ARM_Q_CMD[1], q_cmd::<1>, "rad", Q_CMD),
+    output(13, p::ARM_Q_CMD[2], q_cmd::<2>, "rad", Q_CMD),
+    V::boolean(14, p::PAYLOAD_ATTACHED, |m| m.sample.payload_attached)
+        .output()
+        .description("Payload held (to UamPlant): true iff payload_mass > 0"),
+    output(15, p::PAYLOAD_MASS, |m| m.sample.payload_mass, "kg", "Payload mass (to UamPlant) = the parameter payload_mass"),
+    // Parameters.
+    V::integer(vr::SCENARIO, "scenario", |m| match m.scenario.kind {
+        ScenarioKind::Step => kind::STEP,
+        ScenarioKind::Helix => kind::HELIX,
+    })
+        .parameter()
+        .setter_int(S::set_kind)
+        .start_int(kind::STEP)
+        .min_int(0)
+        .max_int(1)
+        .description("Manoeuvre: 0 = step (paper 5.1, 30 s), 1 = helix (paper 5.2, 35 s); the timing parameters are kept"),
+    param(vr::PAYLOAD_MASS, "payload_mass", |m| m.scenario.payload_mass,
+        |m, v| { m.scenario.payload_mass = v; m.changed() }, 1.0, 0.0, 20.0, "kg",
+        "Payload held from t = 0; 0 = no payload (the UAV-only run, uav-fixed)"),
+    param(vr::START_P[0], "start.pE", start_p::<0>, set_start_p::<0>, 0.0, -1e4, 1e4, "m", "Start position, East"),
+    param(vr::START_P[1], "start.pN", start_p::<1>, set_start_p::<1>, 0.0, -1e4, 1e4, "m", "Start position, North"),
+    param(vr::START_P[2], "start.pU", start_p::<2>, set_start_p::<2>, 2.0, -1e4, 1e4, "m", "Start position, Up"),
+    param(vr::STEP_TIMES[0], "step.t_pE", step_time::<0>, set_step_time::<0>, 5.0, 0.0, 1e6, "s", STEP_T),
+    param(vr::STEP_TIMES[1], "step.t_pN", step_time::<1>, set_step_time::<1>, 10.0, 0.0, 1e6, "s", STEP_T),
+    param(vr::STEP_TIMES[2], "step.t_pU", step_time::<2>, set_step_time::<2>, 15.0, 0.0, 1e6, "s", STEP_T),
+    param(vr::STEP_TIMES[3], "step.t_theta", step_time::<3>, set_step_time::<3>, 20.0, 0.0, 1e6, "s", STEP_T),
+    param(vr::STEP_TIMES[4], "step.t_psi", step_time::<4>, set_step_time::<4>, 25.0, 0.0, 1e6, "s", STEP_T),
+    param(vr::STEP_SIZES[0], "step.dpE", step_size::<0>, set_step_size::<0>, 2.0, -1e4, 1e4, "m", STEP_D),
+    param(vr::STEP_SIZES[1], "step.dpN", step_size::<1>, set_step_size::<1>, 2.0, -1e4, 1e4, "m", STEP_D),
+    param(vr::STEP_SIZES[2], "step.dpU", step_size::<2>, set_step_size::<2>, 2.0, -1e4, 1e4, "m", STEP_D),
+    param(vr::STEP_SIZES[3], "step.dtheta", step_size::<3>, set_step_size::<3>, -std::f64::consts::FRAC_PI_4, -3.2, 3.2, "rad", STEP_D),
+    param(vr::STEP_SIZES[4], "step.dpsi", step_size::<4>, set_step_size::<4>, std::f64::consts::FRAC_PI_2, -7.0, 7.0, "rad", STEP_D),
+    param(vr::HELIX[0], "helix.radius", helix::<0>, set_helix::<0>, 2.0, 0.0, 1e4, "m", "Helix: radius (centre West of the start)"),
+    param(vr::HELIX[1], "helix.rate", helix::<1>, set_helix::<1>, 0.4, -10.0, 10.0, "rad/s",
+        "Helix: angular rate of the turn (the yaw command follows at -rate)"),
+    param(vr::HELIX[2], "helix.climb", helix::<2>, set_helix::<2>, 0.1, -100.0, 100.0, "m/s", "Helix: climb rate"),
+    param(vr::ARM_T0, "arm.t0", |m| m.scenario.arm.t0, |m, v| { m.scenario.arm.t0 = v; m.changed() },
+        5.0, 0.0, 1e6, "s", "Start of the arm motion from Pose 1"),
+    param(vr::ARM_W, "arm.w", |m| m.scenario.arm.w, |m, v| { m.scenario.arm.w = v; m.changed() },
+        0.43 / 0.53, 0.0, 100.0, "rad/s",
+        "Angular frequency w of the arm's cosine profile (0.43/0.53: the paper's joint rate and acceleration limits)"),
+];
+
+/// Units of `UamScenario`.
+pub static UNITS: [UnitDef; 7] = [
+    units::M,
+    units::M_S,
+    units::M_S2,
+    units::S,
+    units::KG,
+    units::RAD,
+    units::RAD_S,
+];
+
+/// The description attribute of `UamScenario`.
+pub const DESCRIPTION: &str = "Scenario player of the Navig8 tilt-rotor UAM (Park et al. 2024): the step test or \
+    the helical turn climb as the position/attitude reference for UamController and the arm and payload commands \
+    for UamPlant, connected by equal names. Design notes: documentation/design.md";
+
+impl Fmi2Model for ScenarioFmu {
+    const MODEL_NAME: &'static str = "UamScenario";
+    const MODEL_IDENTIFIER: &'static str = "UamScenario";
+    const GUID: &'static str = "{8d2e4c61-7f3a-4b95-b0c8-5e1a9d7f2c46}";
+    const DESCRIPTION: &'static str = DESCRIPTION;
+    const VERSION: Option<&'static str> = Some(env!("CARGO_PKG_VERSION"));
+    const DEFAULT_START_TIME: Option<f64> = Some(0.0);
+    const DEFAULT_STOP_TIME: Option<f64> = Some(35.0);
+    const DEFAULT_STEP_SIZE: Option<f64> = Some(uam_core::controller::DEFAULT_SAMPLE_PERIOD);
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn units() -> &'static [UnitDef] {
+        &UNITS
+    }
+
+    fn instantiate(_resource_location: Option<&str>) -> Result<Self, String> {
+        let scenario = Scenario::step();
+        Ok(ScenarioFmu {
+            sample: scenario.sample(0.0),
+            scenario,
+            t_start: 0.0,
+        })
+    }
+
+    fn setup_experiment(&mut self, start: f64, _stop: Option<f64>, _tolerance: Option<f64>) -> Result<(), String> {
+        self.t_start = start;
+        self.changed()
+    }
+
+    fn exit_initialization_mode(&mut self, _log: &Logger) -> Result<(), String> {
+        self.changed()
+    }
+
+    /// Outputs `sample(t + h)`: the commands at the communication point the step ends on.
+    fn do_step(&mut self, current_time: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
+        self.advance_to(current_time + h);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use uam_fmi::variables::VarType;
+
+    /// The parameters' start values are the defaults of `Scenario::step()`.
+    #[test]
+    fn start_values_are_the_scenario_defaults() {
+        let m = ScenarioFmu::instantiate(None).unwrap();
+        assert_eq!(*m.scenario(), Scenario::step());
+        let d = Scenario::step();
+        let starts: Vec<f64> = d
+            .start
+            .iter()
+            .chain(&d.step_times)
+            .chain(&d.step_sizes)
+            .chain(&d.helix)
+            .chain(&[d.arm.t0, d.arm.w])
+            .copied()
+            .collect();
+        for (k, s) in starts.iter().enumerate() {
+            let v = &VARIABLES[vr::START_P[0] as usize + k];
+            let VarType::Real(r) = &v.ty else {
+                panic!("{} is not Real", v.name)
+            };
+            assert_eq!((r.get)(&m), *s, "{}", v.name);
+        }
+    }
+
+    /// Through the table's setters and the step rule, the outputs at the communication points
+    /// `k T` are the native runner's `Scenario::sample(k T)` (helix, no payload).
+    #[test]
+    fn outputs_at_communication_points_are_the_native_samples() {
+        let mut m = ScenarioFmu::instantiate(None).unwrap();
+        let VarType::Integer(k) = &VARIABLES[vr::SCENARIO as usize].ty else {
+            panic!()
+        };
+        (k.set.unwrap())(&mut m, kind::HELIX).unwrap();
+        let VarType::Real(mass) = &VARIABLES[vr::PAYLOAD_MASS as usize].ty else {
+            panic!()
+        };
+        (mass.set.unwrap())(&mut m, 0.0).unwrap();
+        assert!((k.set.unwrap())(&mut m, 7).is_err());
+        let mut native = Scenario::helix();
+        native.payload_mass = 0.0;
+        assert_eq!(*m.scenario(), native);
+        m.setup_experiment(0.0, None, None).unwrap();
+        let dt = uam_core::controller::DEFAULT_SAMPLE_PERIOD;
+        let get = |m: &ScenarioFmu, i: usize| {
+            let VarType::Real(r) = &VARIABLES[i].ty else {
+                unreachable!()
+            };
+            (r.get)(m)
+        };
+        for n in 0..=2000 {
+            let t = n as f64 * dt;
+            if n > 0 {
+                m.advance_to((n - 1) as f64 * dt + dt);
+            }
+            let s = native.sample(t);
+            let expected = [
+                s.p_enu[0], s.p_enu[1], s.p_enu[2], s.theta, s.psi, s.v_enu[0], s.v_enu[1], s.v_enu[2], s.a_enu[0],
+                s.a_enu[1], s.a_enu[2], s.q_cmd[0], s.q_cmd[1], s.q_cmd[2],
+            ];
+            for (i, e) in expected.iter().enumerate() {
+                assert!((get(&m, i) - e).abs() <= 1e-12, "{} at {t}", VARIABLES[i].name);
+            }
+            assert!(!m.sample.payload_attached);
+            assert_eq!(get(&m, 15), 0.0);
+        }
+    }
+}

@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# SSP checks (issue 6):
+#  1. a venv at ${UAM_VENV:-.venv} with examples/requirements.txt + examples/requirements-ssp.txt;
+#  2. the three FMUs and UamSystem.ssp packaged from the release cdylibs
+#     (cargo run -p uam-fmus --example write_ssp);
+#  3. UamScenario.fmu: `fmpy validate` and `fmutool -input X.fmu -check` report no problems;
+#  4. SystemStructure.ssd and every resources/*.ssv validate against the SSP 1.0 schemas (fmpy's);
+#  5. examples/ssp_run.py flies the helix with uam-adaptive in fmpy.ssp.simulate_ssp and in
+#     libcosimpy, and compares with `uam run helix --config uam-adaptive` (same verdict, 3-D
+#     position RMS within 10 %, see the script's docstring);
+#  6. the container FMU UamSystem.fmu: `fmucontainer` from the generated UamSystem.json
+#     (explicit links from the tables), `fmpy validate` clean, `fmpy simulate` runs the helix,
+#     and examples/ssp_run.py --engine container passes the same comparison.
+# Output goes to ${UAM_SSP_CHECKS_OUT:-<target>/ssp-checks}. Ends with "ssp-checks: N passed, M failed".
+set -uo pipefail
+cd "$(dirname "$0")/.."
+
+venv="${UAM_VENV:-.venv}"
+target="${CARGO_TARGET_DIR:-target}"
+out="${UAM_SSP_CHECKS_OUT:-$target/ssp-checks}"
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); echo "ok   $*"; }
+bad() { failed=$((failed + 1)); echo "FAIL $*"; }
+die() { echo "ssp-checks: $*" >&2; echo "ssp-checks: $passed passed, $((failed + 1)) failed"; exit 1; }
+
+# 1. The venv.
+if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, libcosimpy' 2>/dev/null; then
+    echo "creating/updating the venv $venv"
+    [ -x "$venv/bin/python" ] || python3 -m venv "$venv" || die "python3 -m venv failed (apt install python3-venv)"
+    "$venv/bin/pip" install -q --disable-pip-version-check -r examples/requirements.txt -r examples/requirements-ssp.txt \
+        || die "pip install failed"
+fi
+py="$venv/bin/python"
+
+# 2. Build and package.
+rm -rf "$out"
+mkdir -p "$out"
+cargo build --release -q -p fmu-scenario -p fmu-controller -p fmu-plant -p uam --bin uam || die "cargo build failed"
+cargo run --release -q -p uam-fmus --example write_ssp -- "$out/ssp" >/dev/null || die "packaging failed"
+ssp="$out/ssp/UamSystem.ssp"
+[ -f "$ssp" ] || die "no $ssp"
+
+# 3. Validators on the scenario FMU.
+fmu="$out/ssp/UamScenario.fmu"
+v=$("$venv/bin/fmpy" validate "$fmu" 2>&1)
+if [ $? -eq 0 ] && [ "$v" = "No problems found." ]; then ok "UamScenario: fmpy validate"; else bad "UamScenario: fmpy validate: $v"; fi
+v=$("$venv/bin/fmutool" -input "$fmu" -check 2>&1)
+rc=$?
+if [ $rc -eq 0 ] && ! echo "$v" | grep -qv '^INFO' && echo "$v" | grep -q 'compliant with FMI-2.0' \
+    && echo "$v" | grep -q 'No semantic error'; then
+    ok "UamScenario: fmutool -check"
+else
+    bad "UamScenario: fmutool -check (rc $rc): $v"
+fi
+
+# 4. Schemas.
+v=$("$py" - "$ssp" 2>&1 <<'PY'
+import sys, zipfile
+from fmpy.ssp.ssd import read_ssd, read_ssv
+ssp = sys.argv[1]
+ssd = read_ssd(ssp, validate=True)
+n = 0
+for name in zipfile.ZipFile(ssp).namelist():
+    if name.endswith(".ssv"):
+        read_ssv(ssp, resource=name, validate=True)
+        n += 1
+print(f"{len(ssd.system.elements)} components, {len(ssd.system.connections)} connections, {n} parameter sets")
+PY
+)
+if [ $? -eq 0 ]; then ok "UamSystem.ssp: SSD and SSV schemas ($v)"; else bad "UamSystem.ssp schemas: $v"; fi
+
+# 5. The engines against the native run.
+"$target/release/uam" run helix --config uam-adaptive --out "$out/native" >/dev/null || die "uam run failed"
+for engine in fmpy libcosim; do
+    v=$("$py" examples/ssp_run.py "$out/ssp" "$out/native" --engine "$engine" 2>&1)
+    rc=$?
+    echo "$v" | grep -v '^\[' | sed 's/^/     /'
+    if [ $rc -eq 0 ]; then ok "$engine: helix/uam-adaptive matches the native run"; else bad "$engine: helix/uam-adaptive (rc $rc)"; fi
+done
+
+# 6. The container FMU.
+if (cd "$out/ssp" && "$venv/bin/fmucontainer" -container UamSystem.json -no-auto-input -no-auto-output -no-auto-link \
+        >"$out/fmucontainer.log" 2>&1) && [ -f "$out/ssp/UamSystem.fmu" ]; then
+    ok "fmucontainer: UamSystem.fmu built"
+    v=$("$venv/bin/fmpy" validate "$out/ssp/UamSystem.fmu" 2>&1)
+    if [ $? -eq 0 ] && [ "$v" = "No problems found." ]; then ok "UamSystem.fmu: fmpy validate"; else bad "UamSystem.fmu: fmpy validate: $v"; fi
+    if "$venv/bin/fmpy" simulate "$out/ssp/UamSystem.fmu" --stop-time 35 --output-interval 0.002 \
+            --output-file "$out/container.csv" >"$out/fmpy-simulate.log" 2>&1 && [ -s "$out/container.csv" ]; then
+        ok "UamSystem.fmu: fmpy simulate (35 s)"
+    else
+        bad "UamSystem.fmu: fmpy simulate (see $out/fmpy-simulate.log)"
+    fi
+    v=$("$py" examples/ssp_run.py "$out/ssp" "$out/native" --engine container 2>&1)
+    rc=$?
+    echo "$v" | grep -v '^\[' | sed 's/^/     /'
+    if [ $rc -eq 0 ]; then ok "container: helix/uam-adaptive matches the native run"; else bad "container: helix/uam-adaptive (rc $rc)"; fi
+else
+    bad "fmucontainer failed (see $out/fmucontainer.log)"
+fi
+
+echo "ssp-checks: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

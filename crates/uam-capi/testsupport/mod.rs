@@ -1,0 +1,305 @@
+//! Shared by the tests, the bench and the `golden_trace` example (included
+//! with `#[path]`): the golden trace (record, file format, flattening) and
+//! the helpers that find the built libraries and run C compilers.
+//!
+//! ## Golden trace file (`*.uamtrace`), all integers little-endian
+//!
+//! | bytes | content |
+//! | --- | --- |
+//! | 0..8 | magic `UAMTRACE` |
+//! | 8..12 | format version, u32 = 1 |
+//! | 12..16 | `N_IN` = 32, u32: input words per step |
+//! | 16..20 | `N_OUT` = 71, u32: output words per step |
+//! | 20..24 | reserved, u32 = 0 |
+//! | 24..32 | number of steps, u64 |
+//! | then | per step `N_IN` + `N_OUT` u64 words |
+//!
+//! Input words (f64 bit patterns): `dt`, `meas.position_enu[3]`,
+//! `velocity_enu[3]`, `euler[3]`, `gyro[3]`, `accel[3]`, `actuators[5]`,
+//! `reference.p_enu[3]`, `theta`, `psi`, `v_enu[3]`, `a_enu[3]`.
+//! Output words: `actuator_cmd[5]`, `acc_cmd[5]`, `acc_filtered[5]`,
+//! `u0[5]`, `u_cmd[5]`, `phi_cmd`, `theta_cmd`, `psi_cmd`, `time` (f64 bit
+//! patterns), `health` (the integer), K̂`[16]`, Ĝ⁻¹`[25]` row-major (f64 bits).
+
+#![allow(dead_code)]
+
+use ::uam_controller::{uam_inputs, uam_outputs, UAM_G_INV_LEN, UAM_N_WEIGHTS};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use uam::runner::{measurements_of, reference_of, run, Config, RunSpec};
+use uam_core::controller::{ControllerOutput, ControllerParams};
+use uam_core::scenario::ScenarioKind;
+
+pub const MAGIC: &[u8; 8] = b"UAMTRACE";
+pub const FORMAT_VERSION: u32 = 1;
+pub const N_IN: usize = 32;
+pub const N_OUT: usize = 71;
+/// Seconds of the step test in the golden trace: hover, the East step at 5 s
+/// and the North step at 10 s, with adaptation from 2 s.
+pub const GOLDEN_SECONDS: f64 = 12.0;
+
+/// Every function the library exports (the header declares exactly these).
+pub const EXPORTED: [&str; 13] = [
+    "uam_version",
+    "uam_result_message",
+    "uam_params_default",
+    "uam_params_kf_preset",
+    "uam_params_validate",
+    "uam_params_invalid_field",
+    "uam_controller_new",
+    "uam_controller_free",
+    "uam_controller_reset",
+    "uam_controller_step",
+    "uam_controller_k_hat",
+    "uam_controller_g_inv_hat",
+    "uam_controller_params",
+];
+
+/// One recorded step: what went into the controller and what came out.
+#[derive(Clone, Copy, Debug)]
+pub struct TraceStep {
+    pub inputs: uam_inputs,
+    pub outputs: [u64; N_OUT],
+}
+
+pub fn input_words(i: &uam_inputs) -> [u64; N_IN] {
+    let (m, r) = (&i.meas, &i.reference);
+    let mut v = Vec::with_capacity(N_IN);
+    v.push(i.dt);
+    for a in [&m.position_enu, &m.velocity_enu, &m.euler, &m.gyro, &m.accel] {
+        v.extend_from_slice(a);
+    }
+    v.extend_from_slice(&m.actuators);
+    v.extend_from_slice(&r.p_enu);
+    v.push(r.theta);
+    v.push(r.psi);
+    v.extend_from_slice(&r.v_enu);
+    v.extend_from_slice(&r.a_enu);
+    let v: Vec<u64> = v.iter().map(|x| x.to_bits()).collect();
+    v.try_into().expect("N_IN words")
+}
+
+pub fn inputs_from_words(w: &[u64]) -> uam_inputs {
+    assert_eq!(w.len(), N_IN);
+    let f: Vec<f64> = w.iter().map(|&b| f64::from_bits(b)).collect();
+    let a3 = |k: usize| [f[k], f[k + 1], f[k + 2]];
+    let mut i = uam_inputs {
+        dt: f[0],
+        ..Default::default()
+    };
+    i.meas.position_enu = a3(1);
+    i.meas.velocity_enu = a3(4);
+    i.meas.euler = a3(7);
+    i.meas.gyro = a3(10);
+    i.meas.accel = a3(13);
+    i.meas.actuators = [f[16], f[17], f[18], f[19], f[20]];
+    i.reference.p_enu = a3(21);
+    i.reference.theta = f[24];
+    i.reference.psi = f[25];
+    i.reference.v_enu = a3(26);
+    i.reference.a_enu = a3(29);
+    i
+}
+
+/// Output words from the C API's outputs and telemetry getters.
+pub fn capi_output_words(o: &uam_outputs, k_hat: &[f64; UAM_N_WEIGHTS], g_inv: &[f64; UAM_G_INV_LEN]) -> [u64; N_OUT] {
+    let mut v: Vec<u64> = Vec::with_capacity(N_OUT);
+    for a in [&o.actuator_cmd, &o.acc_cmd, &o.acc_filtered, &o.u0, &o.u_cmd] {
+        v.extend(a.iter().map(|x| x.to_bits()));
+    }
+    v.extend([o.phi_cmd, o.theta_cmd, o.psi_cmd, o.time].map(f64::to_bits));
+    v.push(u64::from(o.health));
+    v.extend(k_hat.iter().map(|x| x.to_bits()));
+    v.extend(g_inv.iter().map(|x| x.to_bits()));
+    v.try_into().expect("N_OUT words")
+}
+
+/// Output words of a native step (the reference the C API must reproduce).
+pub fn native_output_words(o: &ControllerOutput) -> [u64; N_OUT] {
+    let g: [f64; UAM_G_INV_LEN] = core::array::from_fn(|k| o.g_inv_hat[(k / 5, k % 5)]);
+    capi_output_words(&uam_outputs::from_core(o), &o.k_hat, &g)
+}
+
+/// Fly the first `seconds` of `step` / `uam-adaptive` (noise on, seed 1)
+/// natively with `uam::runner::run` and keep each step's controller inputs
+/// and outputs.
+pub fn record_golden(seconds: f64) -> Vec<TraceStep> {
+    let spec = RunSpec::new(ScenarioKind::Step, Config::UamAdaptive);
+    assert!(spec.noise, "the golden trace is recorded with sensor noise");
+    // The C hosts fly with uam_params_default(): the run must use the same parameters.
+    assert_eq!(spec.controller_params(), ControllerParams::default());
+    let dt = spec.controller_params().sample_period;
+    let result = run(&spec).expect("native run");
+    assert!(result.summary.lost_control_at_s.is_none(), "native run lost control");
+    let n = (seconds / dt).round() as usize + 1;
+    assert!(result.records.len() >= n, "run shorter than {seconds} s");
+    result.records[..n]
+        .iter()
+        .map(|r| TraceStep {
+            inputs: uam_inputs::from_core(dt, &reference_of(&r.reference), &measurements_of(&r.sensors)),
+            outputs: native_output_words(&r.ctrl),
+        })
+        .collect()
+}
+
+pub fn write_trace(path: &Path, steps: &[TraceStep]) -> std::io::Result<()> {
+    let mut b = Vec::with_capacity(32 + steps.len() * (N_IN + N_OUT) * 8);
+    b.extend_from_slice(MAGIC);
+    for x in [FORMAT_VERSION, N_IN as u32, N_OUT as u32, 0] {
+        b.extend_from_slice(&x.to_le_bytes());
+    }
+    b.extend_from_slice(&(steps.len() as u64).to_le_bytes());
+    for s in steps {
+        for w in input_words(&s.inputs).iter().chain(&s.outputs) {
+            b.extend_from_slice(&w.to_le_bytes());
+        }
+    }
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    std::fs::write(path, b)
+}
+
+pub fn read_trace(path: &Path) -> Vec<TraceStep> {
+    let b = std::fs::read(path).expect("read trace");
+    assert_eq!(&b[..8], MAGIC);
+    let u32_at = |k: usize| u32::from_le_bytes(b[k..k + 4].try_into().unwrap());
+    assert_eq!(
+        (u32_at(8), u32_at(12), u32_at(16)),
+        (FORMAT_VERSION, N_IN as u32, N_OUT as u32)
+    );
+    let n = u64::from_le_bytes(b[24..32].try_into().unwrap()) as usize;
+    let words: Vec<u64> = b[32..]
+        .chunks_exact(8)
+        .map(|c| u64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    assert_eq!(words.len(), n * (N_IN + N_OUT));
+    words
+        .chunks_exact(N_IN + N_OUT)
+        .map(|c| TraceStep {
+            inputs: inputs_from_words(&c[..N_IN]),
+            outputs: c[N_IN..].try_into().unwrap(),
+        })
+        .collect()
+}
+
+// ---- built libraries and C toolchain ------------------------------------------------
+
+/// `target/<profile>`: where cargo puts `libuam_controller.{a,so}` for this
+/// test binary (which itself lives in `target/<profile>/deps`).
+pub fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    let deps = exe.parent().expect("exe dir");
+    let dir = if deps.file_name().is_some_and(|n| n == "deps") {
+        deps.parent().expect("profile dir")
+    } else {
+        deps
+    };
+    dir.to_path_buf()
+}
+
+pub fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .expect("repo root")
+}
+
+/// Scratch directory for compiled hosts and traces, under the profile dir.
+pub fn work_dir() -> PathBuf {
+    let d = profile_dir().join("uam-capi-hosts");
+    std::fs::create_dir_all(&d).expect("create work dir");
+    d
+}
+
+/// A library artifact of this crate for the current profile. Cargo writes
+/// the cdylib/staticlib of a test build to `target/<profile>/deps/` (uplifted
+/// to `target/<profile>/` only by `cargo build`); the `deps/` one is the one
+/// built together with this test binary, so it comes first.
+fn built(name: &str) -> PathBuf {
+    let profile = profile_dir();
+    let candidates = [profile.join("deps").join(name), profile.join(name)];
+    candidates.iter().find(|p| p.is_file()).cloned().unwrap_or_else(|| {
+        panic!(
+            "{name} not found in {} or {}: cargo builds it with this crate's tests \
+             (crate-type cdylib/staticlib)",
+            candidates[0].display(),
+            candidates[1].display()
+        )
+    })
+}
+
+/// The directory holding both libraries (for the install script).
+pub fn lib_dir() -> PathBuf {
+    let dir = static_lib().parent().unwrap().to_path_buf();
+    assert_eq!(
+        shared_lib().parent().unwrap(),
+        dir,
+        "static and shared library in different dirs"
+    );
+    dir
+}
+
+pub fn static_lib() -> PathBuf {
+    built("libuam_controller.a")
+}
+
+pub fn shared_lib() -> PathBuf {
+    built("libuam_controller.so")
+}
+
+/// What a C program must link besides the static library (rustc's
+/// `native-static-libs`; the usual Linux set if rustc cannot be asked).
+pub fn native_static_libs() -> Vec<String> {
+    static LIBS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    LIBS.get_or_init(probe_native_static_libs).clone()
+}
+
+fn probe_native_static_libs() -> Vec<String> {
+    let dir = work_dir();
+    let src = dir.join("empty.rs");
+    std::fs::write(&src, "").unwrap();
+    let out = Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
+        .args(["--crate-type", "staticlib", "--crate-name", "native_probe", "-o"])
+        .arg(dir.join("libnative_probe.a"))
+        .arg(&src)
+        .args(["--print", "native-static-libs"])
+        .output();
+    let found = out.ok().and_then(|o| {
+        String::from_utf8_lossy(&o.stderr)
+            .lines()
+            .find_map(|l| l.split("native-static-libs:").nth(1).map(|s| s.trim().to_string()))
+    });
+    found
+        .unwrap_or_else(|| "-lgcc_s -lutil -lrt -lpthread -lm -ldl -lc".to_string())
+        .split_whitespace()
+        .map(String::from)
+        .collect()
+}
+
+pub const C_FLAGS: [&str; 5] = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"];
+pub const CXX_FLAGS: [&str; 5] = ["-std=c++17", "-Wall", "-Wextra", "-Werror", "-pedantic"];
+
+/// Run a command; panic with its output unless it succeeds.
+pub fn run_ok(cmd: &mut Command) -> Output {
+    let out = cmd.output().unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed ({}):\n--- stdout\n{}\n--- stderr\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// The valgrind binary; a missing valgrind is a failure, not a skip.
+pub fn valgrind() -> PathBuf {
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    std::env::split_paths(&path)
+        .map(|d| d.join("valgrind"))
+        .find(|p| p.is_file())
+        .unwrap_or_else(|| {
+            panic!("valgrind not found on PATH: the memcheck tests need it (Debian: apt-get install valgrind)")
+        })
+}

@@ -15,9 +15,10 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
-venv="${UAM_VENV:-.venv}"
-target="${CARGO_TARGET_DIR:-target}"
-out="${UAM_SSP_CHECKS_OUT:-$target/ssp-checks}"
+# Absolute paths: step 6 runs fmucontainer from inside the output directory.
+venv="$(realpath -m "${UAM_VENV:-.venv}")"
+target="$(realpath -m "${CARGO_TARGET_DIR:-target}")"
+out="$(realpath -m "${UAM_SSP_CHECKS_OUT:-$target/ssp-checks}")"
 passed=0
 failed=0
 ok() { passed=$((passed + 1)); echo "ok   $*"; }

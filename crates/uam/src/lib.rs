@@ -14,3 +14,5 @@ pub mod paper;
 pub mod plots;
 pub mod ports_doc;
 pub mod runner;
+#[cfg(feature = "fmu-import")]
+pub mod via_fmu;

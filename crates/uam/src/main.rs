@@ -32,6 +32,15 @@ enum ConfigArg {
     UamAdaptive,
 }
 
+/// How a scenario is run.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Via {
+    /// The Rust closed loop.
+    Native,
+    /// Through UamController.fmu and UamPlant.fmu (cargo feature `fmu-import`).
+    Fmu,
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum KfArg {
     /// Normalised U, 10 Hz updates (our default, SPEC §4.3).
@@ -63,6 +72,9 @@ enum Command {
         /// Plant parameters as JSON (missing fields take the defaults).
         #[arg(long)]
         plant_params: Option<PathBuf>,
+        /// Run natively or through the two FMUs.
+        #[arg(long, value_enum, default_value_t = Via::Native)]
+        via: Via,
         #[arg(long)]
         out: PathBuf,
     },
@@ -70,6 +82,9 @@ enum Command {
     Paper {
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Run natively or through the two FMUs (the supplementary runs are always native).
+        #[arg(long, value_enum, default_value_t = Via::Native)]
+        via: Via,
         #[arg(long)]
         out: PathBuf,
     },
@@ -117,6 +132,7 @@ fn real_main(cli: Cli) -> Result<(), String> {
             no_noise,
             controller_params,
             plant_params,
+            via,
             out,
         } => {
             let mut spec = RunSpec::new(scenario_kind(scenario), config_of(config));
@@ -139,16 +155,22 @@ fn real_main(cli: Cli) -> Result<(), String> {
                 }
             }
             std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
-            let r = run(&spec).map_err(|e| e.to_string())?;
+            let r = run_one(&spec, via, &out)?;
             write_run(&out, &r)?;
             let summary = Summary { runs: vec![r.summary] };
             write_summary(&out.join("summary.json"), &summary).map_err(|e| e.to_string())?;
             print!("{}", markdown_table(&summary));
             Ok(())
         }
-        Command::Paper { seed, out } => {
+        Command::Paper { seed, via, out } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
-            let results = run_parallel(&uam::paper::main_specs(seed))?;
+            let results = match via {
+                Via::Native => run_parallel(&uam::paper::main_specs(seed))?,
+                Via::Fmu => uam::paper::main_specs(seed)
+                    .iter()
+                    .map(|s| run_one(s, via, &out))
+                    .collect::<Result<_, _>>()?,
+            };
             for r in &results {
                 write_run(&out, r)?;
             }
@@ -209,6 +231,24 @@ fn real_main(cli: Cli) -> Result<(), String> {
             let r = uam::effectiveness::analyse(&uam_core::params::PlantParams::default());
             print!("{}", r.to_markdown());
             Ok(())
+        }
+    }
+}
+
+/// One run, natively or through the FMUs (packaged into `out/fmu-run`).
+fn run_one(spec: &RunSpec, via: Via, out: &Path) -> Result<RunResult, String> {
+    match via {
+        Via::Native => run(spec).map_err(|e| e.to_string()),
+        #[cfg(feature = "fmu-import")]
+        Via::Fmu => uam::via_fmu::run_via_fmu(spec, &out.join("fmu-run")),
+        #[cfg(not(feature = "fmu-import"))]
+        Via::Fmu => {
+            let _ = out;
+            Err(
+                "`--via fmu` needs the cargo feature `fmu-import` (it imports the FMUs with the `fmi` crate, \
+                 which needs libclang): cargo build --release -p uam --features fmu-import"
+                    .into(),
+            )
         }
     }
 }

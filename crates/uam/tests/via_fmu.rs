@@ -1,0 +1,38 @@
+//! `--via fmu` (feature `fmu-import`): the scenarios run through UamController.fmu and
+//! UamPlant.fmu give exactly the native CSV rows and summary.
+#![cfg(feature = "fmu-import")]
+
+use uam::metrics::Summary;
+use uam::runner::{run, Config, RunSpec};
+use uam_core::scenario::ScenarioKind;
+
+#[test]
+fn via_fmu_is_bit_identical_with_the_native_run() {
+    let dir = std::env::temp_dir().join(format!("uam-via-fmu-{}", std::process::id()));
+    for (sc, c) in [
+        (ScenarioKind::Helix, Config::UamAdaptive),
+        (ScenarioKind::Step, Config::UamFixed),
+    ] {
+        let spec = RunSpec::new(sc, c);
+        let native = run(&spec).unwrap();
+        let fmu = uam::via_fmu::run_via_fmu(&spec, &dir.join(spec.label().replace('/', "_"))).unwrap();
+        let csv = |r: &uam::runner::RunResult| {
+            let mut v = Vec::new();
+            uam::output::write_csv(&mut v, &r.records).unwrap();
+            v
+        };
+        assert!(csv(&native) == csv(&fmu), "{}: CSV differs", spec.label());
+        let js = |r: &uam::runner::RunResult| {
+            serde_json::to_string(&Summary {
+                runs: vec![r.summary.clone()],
+            })
+            .unwrap()
+        };
+        assert_eq!(js(&native), js(&fmu));
+        // uam-fixed loses control: the FMU run stops at the same instant.
+        if c == Config::UamFixed {
+            assert!(fmu.summary.lost_control_at_s.is_some());
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -11,56 +11,9 @@ use uam_core::mixer::Actuators;
 use uam_core::ports as p;
 use uam_core::scenario::POSE1;
 use uam_fmi::{Fmi2Model, Logger, ScalarVariable, StepError, UnitDef};
-use uam_plant::{Plant, PlantError, PlantInputs, PlantParams};
+use uam_plant::{Plant, PlantError, PlantInputs, PlantParams, TruthRow};
 
 use crate::units::{self, g_inv_unit};
-
-/// The truth outputs at the current communication point, computed once per step (the same
-/// quantities, computed the same way, as `uam::runner::TruthRow`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct TruthOutputs {
-    /// UAV CoM position, ENU \[m\].
-    pub position: [f64; 3],
-    /// (φ, θ, ψ) \[rad\].
-    pub euler: [f64; 3],
-    /// Body rates (P, Q, R) \[rad/s\].
-    pub omega: [f64; 3],
-    /// `[Ṗ, Q̇, Ṙ, a^P_x, a^P_y, a^P_z]` at the UAV CoM.
-    pub acc: [f64; 6],
-    /// Joint angles \[rad\].
-    pub q: [f64; 3],
-    /// UAM CoM offset from the UAV CoM, body axes \[m\].
-    pub r_off: [f64; 3],
-    /// Total mass \[kg\].
-    pub mass: f64,
-    /// True G⁻¹ (arm locked, accelerations at the UAV CoM), row-major.
-    pub g_inv: [[f64; 5]; 5],
-}
-
-impl TruthOutputs {
-    /// The truth of `plant` at its current state.
-    pub fn of(plant: &Plant) -> Self {
-        let t = plant.truth();
-        let v = |x: Vector3<f64>| [x.x, x.y, x.z];
-        TruthOutputs {
-            position: v(t.position),
-            euler: [t.euler.0, t.euler.1, t.euler.2],
-            omega: v(t.omega),
-            acc: [
-                t.omega_dot.x,
-                t.omega_dot.y,
-                t.omega_dot.z,
-                t.specific_force.x,
-                t.specific_force.y,
-                t.specific_force.z,
-            ],
-            q: v(t.q),
-            r_off: v(t.mass_properties.r_off),
-            mass: t.mass_properties.mass,
-            g_inv: std::array::from_fn(|i| std::array::from_fn(|j| t.g_inv[(i, j)])),
-        }
-    }
-}
 
 /// The plant FMU: parameters, held inputs, the plant and its truth outputs.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -83,7 +36,7 @@ pub struct PlantFmu {
     /// `payload.mass` once the master set it (until then: `payload_mass`).
     payload_mass_input: Option<f64>,
     plant: Plant,
-    truth: TruthOutputs,
+    truth: TruthRow,
     initialized: bool,
 }
 
@@ -153,7 +106,7 @@ impl PlantFmu {
     fn changed(&mut self) -> Result<(), String> {
         if !self.initialized {
             if let Ok(plant) = self.build() {
-                self.truth = TruthOutputs::of(&plant);
+                self.truth = plant.truth_row();
                 self.plant = plant;
             }
         }
@@ -223,7 +176,7 @@ fn t_r_off<const I: usize>(m: &P) -> f64 {
     m.truth.r_off[I]
 }
 fn t_g_inv<const I: usize, const J: usize>(m: &P) -> f64 {
-    m.truth.g_inv[I][J]
+    m.truth.g_inv[(I, J)]
 }
 
 const fn output(vr: u32, name: &'static str, get: fn(&P) -> f64, unit: &'static str, d: &'static str) -> V {
@@ -549,17 +502,17 @@ impl Fmi2Model for PlantFmu {
             plant: Plant::new_trimmed(d, Vector3::new(0.0, 0.0, 2.0), Vector3::from(POSE1), 0.0, 0.0)
                 .map_err(|e| format!("default plant: {e}"))?
                 .0,
-            truth: TruthOutputs::default(),
+            truth: TruthRow::default(),
             initialized: false,
         };
         m.plant = m.build()?;
-        m.truth = TruthOutputs::of(&m.plant);
+        m.truth = m.plant.truth_row();
         Ok(m)
     }
 
     fn exit_initialization_mode(&mut self, _log: &Logger) -> Result<(), String> {
         self.plant = self.build()?;
-        self.truth = TruthOutputs::of(&self.plant);
+        self.truth = self.plant.truth_row();
         // Commands the master did not set read back as the trim the plant holds.
         let held = self.plant.inputs().actuator_cmd.to_array();
         for ((c, given), h) in self.cmd.iter_mut().zip(self.cmd_given).zip(held) {
@@ -595,7 +548,7 @@ impl Fmi2Model for PlantFmu {
             }
             Err(e) => return Err(StepError::Error(e.to_string())),
         }
-        self.truth = TruthOutputs::of(&self.plant);
+        self.truth = self.plant.truth_row();
         Ok(())
     }
 }

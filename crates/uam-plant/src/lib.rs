@@ -12,6 +12,6 @@ pub mod plant;
 pub mod rng;
 pub mod trim;
 
-pub use plant::{Plant, PlantError, PlantInputs, PlantSnapshot, PlantState, SensorReadings, Truth};
+pub use plant::{Plant, PlantError, PlantInputs, PlantSnapshot, PlantState, SensorReadings, Truth, TruthRow};
 pub use trim::{hover_trim, Trim};
 pub use uam_core::params::PlantParams;

@@ -162,6 +162,51 @@ pub struct Truth {
     pub g_inv: Matrix5,
 }
 
+/// [`Truth`] flattened into plain arrays: what the CSV rows and the plant FMU's truth
+/// outputs carry, computed once per sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct TruthRow {
+    /// UAV CoM position, ENU \[m\].
+    pub position: [f64; 3],
+    /// (φ, θ, ψ) \[rad\].
+    pub euler: [f64; 3],
+    /// Body rates (P, Q, R) \[rad/s\].
+    pub omega: [f64; 3],
+    /// `[Ṗ, Q̇, Ṙ, a^P_x, a^P_y, a^P_z]` at the UAV CoM.
+    pub acc: [f64; 6],
+    /// Joint angles \[rad\].
+    pub q: [f64; 3],
+    /// UAM CoM offset from the UAV CoM, body axes \[m\].
+    pub r_off: [f64; 3],
+    /// Total mass \[kg\].
+    pub mass: f64,
+    /// True G⁻¹ (arm locked, accelerations at the UAV CoM).
+    pub g_inv: Matrix5,
+}
+
+impl From<&Truth> for TruthRow {
+    fn from(t: &Truth) -> Self {
+        let v = |x: Vector3<f64>| [x.x, x.y, x.z];
+        TruthRow {
+            position: v(t.position),
+            euler: [t.euler.0, t.euler.1, t.euler.2],
+            omega: v(t.omega),
+            acc: [
+                t.omega_dot.x,
+                t.omega_dot.y,
+                t.omega_dot.z,
+                t.specific_force.x,
+                t.specific_force.y,
+                t.specific_force.z,
+            ],
+            q: v(t.q),
+            r_off: v(t.mass_properties.r_off),
+            mass: t.mass_properties.mass,
+            g_inv: t.g_inv,
+        }
+    }
+}
+
 /// Size of the flat RK4 state.
 const NX: usize = 24;
 type Flat = SVector<f64, NX>;
@@ -526,6 +571,11 @@ impl Plant {
             g,
             g_inv,
         }
+    }
+
+    /// [`Plant::truth`] flattened.
+    pub fn truth_row(&self) -> TruthRow {
+        TruthRow::from(&self.truth())
     }
 
     /// Instantaneous `(ω̇, specific force at the UAV CoM)` at the current state

@@ -16,9 +16,9 @@ use serde::{Deserialize, Serialize};
 use uam_core::adaptive::{KalmanParams, KfPreset, LawKind};
 use uam_core::controller::{Controller, ControllerOutput, ControllerParams, Measurements, Reference};
 use uam_core::math::wrap_pi;
-use uam_core::mixer::Matrix5;
 use uam_core::params::PlantParams;
 use uam_core::scenario::{Scenario, ScenarioKind, ScenarioSample};
+pub use uam_plant::TruthRow;
 use uam_plant::{Plant, PlantError, PlantInputs, SensorReadings};
 
 /// The three configurations compared in the paper.
@@ -154,44 +154,6 @@ impl RunSpec {
     }
 }
 
-/// Truth kept per row.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TruthRow {
-    pub position: [f64; 3],
-    pub euler: [f64; 3],
-    pub omega: [f64; 3],
-    /// `[Ṗ, Q̇, Ṙ, a^P_x, a^P_y, a^P_z]` at the UAV CoM.
-    pub acc: [f64; 6],
-    pub q: [f64; 3],
-    pub r_off: [f64; 3],
-    pub mass: f64,
-    pub g_inv: Matrix5,
-}
-
-impl TruthRow {
-    pub fn of(plant: &Plant) -> Self {
-        let t = plant.truth();
-        let v = |x: Vector3<f64>| [x.x, x.y, x.z];
-        TruthRow {
-            position: v(t.position),
-            euler: [t.euler.0, t.euler.1, t.euler.2],
-            omega: v(t.omega),
-            acc: [
-                t.omega_dot.x,
-                t.omega_dot.y,
-                t.omega_dot.z,
-                t.specific_force.x,
-                t.specific_force.y,
-                t.specific_force.z,
-            ],
-            q: v(t.q),
-            r_off: v(t.mass_properties.r_off),
-            mass: t.mass_properties.mass,
-            g_inv: t.g_inv,
-        }
-    }
-}
-
 /// One controller step: one CSV row.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Record {
@@ -290,7 +252,7 @@ pub fn run(spec: &RunSpec) -> Result<RunResult, RunError> {
             time: t,
             reference: s,
             sensors: *plant.sensors(),
-            truth: TruthRow::of(&plant),
+            truth: plant.truth_row(),
             ctrl: out,
         };
         records.push(rec);

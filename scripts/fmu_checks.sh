@@ -57,8 +57,8 @@ for fmu in "${fmus[@]}"; do
     v=$("$venv/bin/fmutool" -input "$fmu" -check 2>&1)
     rc=$?
     # Every line is INFO, and both the conformity and the semantic check passed.
-    if [ $rc -eq 0 ] && ! echo "$v" | grep -qv '^INFO' && echo "$v" | grep -q 'compliant with FMI-2.0' \
-        && echo "$v" | grep -q 'No semantic error'; then
+    if [ $rc -eq 0 ] && ! grep -qv '^INFO' <<<"$v" && grep -q 'compliant with FMI-2.0' <<<"$v" \
+        && grep -q 'No semantic error' <<<"$v"; then
         ok "$name: fmutool -check"
     else
         bad "$name: fmutool -check (rc $rc): $v"
@@ -85,7 +85,7 @@ EOF
     exported=$(nm -D --defined-only "$layout" | awk '{print $3}')
     missing=""
     for f in $FUNCTIONS; do
-        echo "$exported" | grep -qx "$f" || missing="$missing $f"
+        grep -qx "$f" <<<"$exported" || missing="$missing $f"
     done
     if [ -z "$missing" ]; then ok "$name: nm -D shows all 34 fmi2 functions"; else bad "$name: missing symbols:$missing"; fi
 done

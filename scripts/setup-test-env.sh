@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need=()
-ldconfig -p 2>/dev/null | grep -q 'libclang[-.0-9]*\.so' || need+=(libclang-dev)
+# (Here-strings, not `cmd | grep -q`: under pipefail grep's early exit can SIGPIPE the writer.)
+libs=$(ldconfig -p 2>/dev/null || true)
+grep -q 'libclang[-.0-9]*\.so' <<<"$libs" || need+=(libclang-dev)
 command -v valgrind >/dev/null || need+=(valgrind)
 command -v cc >/dev/null || need+=(gcc)
 command -v c++ >/dev/null || need+=(g++)

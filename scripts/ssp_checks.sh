@@ -48,8 +48,8 @@ v=$("$venv/bin/fmpy" validate "$fmu" 2>&1)
 if [ $? -eq 0 ] && [ "$v" = "No problems found." ]; then ok "UamScenario: fmpy validate"; else bad "UamScenario: fmpy validate: $v"; fi
 v=$("$venv/bin/fmutool" -input "$fmu" -check 2>&1)
 rc=$?
-if [ $rc -eq 0 ] && ! echo "$v" | grep -qv '^INFO' && echo "$v" | grep -q 'compliant with FMI-2.0' \
-    && echo "$v" | grep -q 'No semantic error'; then
+if [ $rc -eq 0 ] && ! grep -qv '^INFO' <<<"$v" && grep -q 'compliant with FMI-2.0' <<<"$v" \
+    && grep -q 'No semantic error' <<<"$v"; then
     ok "UamScenario: fmutool -check"
 else
     bad "UamScenario: fmutool -check (rc $rc): $v"

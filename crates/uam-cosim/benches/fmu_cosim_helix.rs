@@ -10,7 +10,7 @@ mod common;
 use std::hint::black_box;
 use std::time::Duration;
 
-use common::{CoSim, Columns};
+use common::{cosim, Columns};
 use criterion::{criterion_group, criterion_main, Criterion};
 use uam::runner::{run, Config, RunSpec};
 use uam_core::scenario::ScenarioKind;
@@ -19,7 +19,7 @@ fn helix(c: &mut Criterion) {
     let spec = RunSpec::new(ScenarioKind::Helix, Config::UamAdaptive);
     let native = run(&spec).expect("native run");
     let rows = native.records.len();
-    let columns = Columns::csv(&native.records[0], &CoSim::new(&spec, "bench-columns"));
+    let columns = Columns::csv(&native.records[0], &cosim(&spec, "bench-columns"));
 
     let mut g = c.benchmark_group("fmu_cosim_helix");
     g.sample_size(10)
@@ -28,9 +28,9 @@ fn helix(c: &mut Criterion) {
     g.bench_function("native", |b| b.iter(|| black_box(run(&spec).unwrap().records.len())));
     g.bench_function("fmu", |b| {
         b.iter(|| {
-            let mut sim = CoSim::new(&spec, "bench");
+            let mut sim = cosim(&spec, "bench");
             let mut last = 0.0;
-            sim.run(rows, |s| last = columns.read(s)[1]);
+            common::run(&mut sim, rows, |s| last = columns.read(s)[1]);
             black_box(last)
         })
     });

@@ -7,7 +7,7 @@ mod common;
 use std::sync::Arc;
 use std::thread;
 
-use common::{compare, fmus, CoSim, Columns};
+use common::{compare, cosim_with, fmus, trace, Columns};
 use uam::runner::{Config, RunSpec};
 use uam_core::scenario::ScenarioKind;
 
@@ -26,9 +26,9 @@ fn run(
     controller: &fmi::fmi2::import::Fmi2Import,
     plant: &fmi::fmi2::import::Fmi2Import,
 ) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut sim = CoSim::with_imports(spec, name, controller, plant);
+    let mut sim = cosim_with(spec, name, controller, plant);
     let columns = Columns::all_outputs(&sim);
-    let rows = sim.trace(STEPS, &columns);
+    let rows = trace(&mut sim, STEPS, &columns);
     (columns.names, rows)
 }
 

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{compare, fmus, CoSim, Columns};
+use common::{advance, compare, cosim, fmus, ok, trace, CoSim, Columns};
 use fmi::traits::FmiStatus;
 use uam::runner::{Config, RunSpec};
 use uam_core::scenario::ScenarioKind;
@@ -21,12 +21,12 @@ fn spec() -> RunSpec {
 #[test]
 fn get_set_and_serialized_states_continue_identically() {
     let spec = spec();
-    let mut sim = CoSim::new(&spec, "state");
+    let mut sim = cosim(&spec, "state");
     let columns = Columns::all_outputs(&sim);
-    sim.advance(TEN_S);
+    advance(&mut sim, TEN_S);
     let c_state = sim.ctrl.inst.get_fmu_state().expect("controller fmi2GetFMUstate");
     let p_state = sim.plant.inst.get_fmu_state().expect("plant fmi2GetFMUstate");
-    let first = sim.trace(TEN_S, &columns);
+    let first = trace(&mut sim, TEN_S, &columns);
 
     // Restore and rerun.
     sim.ctrl
@@ -40,7 +40,7 @@ fn get_set_and_serialized_states_continue_identically() {
         .ok()
         .expect("plant fmi2SetFMUstate");
     sim.k = TEN_S;
-    let again = sim.trace(TEN_S, &columns);
+    let again = trace(&mut sim, TEN_S, &columns);
     if let Some(d) = compare(&columns.names, &first, &again) {
         panic!("after fmi2SetFMUstate: {d}");
     }
@@ -56,7 +56,7 @@ fn get_set_and_serialized_states_continue_identically() {
     let p_bytes = sim.plant.inst.serialize_fmu_state(&p_state).expect("plant serialize");
     drop(sim);
     let f = fmus();
-    let mut fresh = CoSim::instantiate(&spec, "state-fresh", &f.controller, &f.plant);
+    let mut fresh = ok(CoSim::instantiate(&spec, "state-fresh", &f.controller, &f.plant));
     let c = fresh
         .ctrl
         .inst
@@ -80,7 +80,7 @@ fn get_set_and_serialized_states_continue_identically() {
         .ok()
         .expect("plant set deserialized state");
     fresh.k = TEN_S;
-    let restored = fresh.trace(TEN_S, &columns);
+    let restored = trace(&mut fresh, TEN_S, &columns);
     if let Some(d) = compare(&columns.names, &first, &restored) {
         panic!("after serialize/free/deserialize: {d}");
     }
@@ -98,25 +98,25 @@ fn get_set_and_serialized_states_continue_identically() {
 #[test]
 fn a_deserialized_state_overrides_a_different_run_and_the_models_refuse_each_others_states() {
     let spec = spec();
-    let mut a = CoSim::new(&spec, "state-a");
+    let mut a = cosim(&spec, "state-a");
     let columns = Columns::all_outputs(&a);
-    a.advance(500);
+    advance(&mut a, 500);
     let pa = a.plant.inst.get_fmu_state().unwrap();
     let ca = a.ctrl.inst.get_fmu_state().unwrap();
     let p_bytes = a.plant.inst.serialize_fmu_state(&pa).unwrap();
     let c_bytes = a.ctrl.inst.serialize_fmu_state(&ca).unwrap();
-    let expected = a.trace(500, &columns);
+    let expected = trace(&mut a, 500, &columns);
 
     let mut other = spec;
     other.seed = 7;
-    let mut b = CoSim::new(&other, "state-b");
-    b.advance(1234);
+    let mut b = cosim(&other, "state-b");
+    advance(&mut b, 1234);
     let p = b.plant.inst.deserialize_fmu_state(&p_bytes).unwrap();
     let c = b.ctrl.inst.deserialize_fmu_state(&c_bytes).unwrap();
     b.plant.inst.set_fmu_state(&p).ok().unwrap();
     b.ctrl.inst.set_fmu_state(&c).ok().unwrap();
     b.k = 500;
-    let got = b.trace(500, &columns);
+    let got = trace(&mut b, 500, &columns);
     assert!(compare(&columns.names, &expected, &got).is_none());
 
     // The plant's bytes are not a controller state.

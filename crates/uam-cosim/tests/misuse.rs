@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{fmus, messages, CoSim, Slave};
+use common::{advance, cosim, fmus, messages, ok, slave, MasterError, Slave};
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::fmi2::Fmi2Error;
 use fmi::fmi2::Fmi2Res;
@@ -17,9 +17,9 @@ const T: f64 = 0.002;
 
 /// `result` is fmi2Error and the instance logged an error message containing `words`.
 #[track_caller]
-fn rejected<T: std::fmt::Debug>(s: &Slave, result: Result<T, Fmi2Error>, words: &str) {
+fn rejected<T: std::fmt::Debug, E: FmiStatus + std::fmt::Debug>(s: &Slave, result: Result<T, E>, words: &str) {
     assert!(
-        matches!(result, Err(Fmi2Error::Error)),
+        matches!(result.as_ref().map_err(FmiStatus::status), Err(Some(Fmi2Error::Error))),
         "{}: expected fmi2Error, got {result:?}",
         s.name
     );
@@ -32,17 +32,34 @@ fn rejected<T: std::fmt::Debug>(s: &Slave, result: Result<T, Fmi2Error>, words: 
     );
 }
 
+/// The FMI status of an error, whether from a raw `fmi` call or from the master.
+trait FmiStatus {
+    fn status(&self) -> Option<&Fmi2Error>;
+}
+
+impl FmiStatus for Fmi2Error {
+    fn status(&self) -> Option<&Fmi2Error> {
+        Some(self)
+    }
+}
+
+impl FmiStatus for MasterError {
+    fn status(&self) -> Option<&Fmi2Error> {
+        self.fmi()
+    }
+}
+
 fn controller(name: &str) -> Slave {
-    Slave::new(&fmus().controller, name)
+    slave(&fmus().controller, name)
 }
 
 fn plant(name: &str) -> Slave {
-    Slave::new(&fmus().plant, name)
+    slave(&fmus().plant, name)
 }
 
 fn initialized(mut s: Slave) -> Slave {
-    s.enter_init(None);
-    s.exit_init();
+    ok(s.enter_init(None));
+    ok(s.exit_init());
     s
 }
 
@@ -173,7 +190,7 @@ fn a_failed_instance_is_freed_and_the_library_keeps_working() {
     }
     // ... then a co-simulation in the same process still works.
     let spec = RunSpec::new(ScenarioKind::Helix, Config::UamAdaptive);
-    let mut sim = CoSim::new(&spec, "after-errors");
-    sim.advance(100);
-    assert!((sim.plant.get("truth.pU") - 2.0).abs() < 0.1);
+    let mut sim = cosim(&spec, "after-errors");
+    advance(&mut sim, 100);
+    assert!((ok(sim.plant.get("truth.pU")) - 2.0).abs() < 0.1);
 }

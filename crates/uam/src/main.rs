@@ -240,7 +240,7 @@ fn run_one(spec: &RunSpec, via: Via, out: &Path) -> Result<RunResult, String> {
     match via {
         Via::Native => run(spec).map_err(|e| e.to_string()),
         #[cfg(feature = "fmu-import")]
-        Via::Fmu => uam::via_fmu::run_via_fmu(spec, &out.join("fmu-run")),
+        Via::Fmu => uam::via_fmu::run_via_fmu(spec, &out.join("fmu-run")).map_err(|e| e.to_string()),
         #[cfg(not(feature = "fmu-import"))]
         Via::Fmu => {
             let _ = out;

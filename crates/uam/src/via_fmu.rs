@@ -2,359 +2,636 @@
 //! scenarios through `UamController.fmu` and `UamPlant.fmu`, imported with the `fmi` crate
 //! (which runs bindgen at build time and so needs libclang — hence off by default).
 //!
-//! The FMUs are packaged from the shared libraries cargo built next to the binary, connected
-//! **by matching names** (every controller input that is a plant output and vice versa, read
-//! from the two modelDescriptions) and stepped in the native runner's order at every
-//! communication point `t_k`: plant outputs → controller inputs, scenario reference →
-//! controller, controller `doStep`, controller outputs → plant inputs, scenario arm/payload →
-//! plant, record a row, plant `doStep`. Every [`Record`] is read back from the FMUs' outputs,
-//! so the CSV, the summary and the plots are the FMUs' own (bit-identical with the native
-//! run, as `crates/uam-cosim` tests).
+//! [`CoSim`] is the project's one FMI 2.0 master on the `fmi` crate (the co-simulation tests
+//! of `crates/uam-cosim` drive it too). The two FMUs are connected **by matching names**
+//! (every controller input that is a plant output and vice versa, read from the two
+//! modelDescriptions, no list of names) and stepped in the native runner's order at every
+//! communication point `t_k = k·T` (Gauss–Seidel, controller first): plant outputs →
+//! controller inputs, scenario reference → controller, controller `doStep`, controller
+//! outputs → plant inputs, scenario arm/payload → plant, record a row, plant `doStep` (not
+//! after the last row). Every [`Record`] is read back from the FMUs' outputs, so the CSV, the
+//! summary and the plots of `--via fmu` are the FMUs' own (bit-identical with the native run,
+//! as `crates/uam/tests/via_fmu.rs` and `crates/uam-cosim` test).
 
 use crate::metrics::{LossMonitor, LossReason};
 use crate::runner::{check_loss, summarise, Record, RunResult, RunSpec, TruthRow};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::{Causality, ScalarVariableElement};
+use fmi::fmi2::Fmi2Error;
 use fmi::traits::{FmiImport, FmiInstance};
 use std::collections::HashMap;
 use std::ffi::CString;
+use std::fmt;
 use std::path::Path;
 use uam_core::controller::{ControllerOutput, Health};
 use uam_core::mixer::{Actuators, Matrix5, Vector5};
 use uam_core::ports as p;
+use uam_core::scenario::Scenario;
 use uam_plant::SensorReadings;
 
-/// Causality as far as connecting matters.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Role {
+// ---------------------------------------------------------------------------------------------
+// Variables and errors
+// ---------------------------------------------------------------------------------------------
+
+/// FMI 2.0 base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// The causalities a master cares about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
     Input,
     Output,
+    Parameter,
     Other,
 }
 
-type Vars = HashMap<String, (u32, bool, Role)>;
+/// One variable of a modelDescription.
+#[derive(Clone, Copy, Debug)]
+pub struct Var {
+    pub vr: u32,
+    pub kind: Kind,
+    pub causality: Role,
+}
 
-fn variables(import: &Fmi2Import) -> Vars {
+/// The variables of an FMU by name, from its modelDescription.xml.
+pub fn variables(import: &Fmi2Import) -> HashMap<String, Var> {
     import
         .model_description()
         .model_variables
         .variables
         .iter()
         .map(|v| {
-            let role = match v.causality {
+            let kind = match v.elem {
+                ScalarVariableElement::Real(_) => Kind::Real,
+                ScalarVariableElement::Integer(_) => Kind::Integer,
+                ScalarVariableElement::Boolean(_) => Kind::Boolean,
+                _ => Kind::String,
+            };
+            let causality = match v.causality {
                 Causality::Input => Role::Input,
                 Causality::Output => Role::Output,
+                Causality::Parameter => Role::Parameter,
                 _ => Role::Other,
             };
-            (
-                v.name.clone(),
-                (
-                    v.value_reference,
-                    matches!(v.elem, ScalarVariableElement::Real(_)),
-                    role,
-                ),
-            )
+            let var = Var {
+                vr: v.value_reference,
+                kind,
+                causality,
+            };
+            (v.name.clone(), var)
         })
         .collect()
 }
 
-struct Slave {
-    inst: InstanceCS,
-    vars: Vars,
-    name: &'static str,
+/// What went wrong in the master, naming the slave (instance name) and the variable or call.
+#[derive(Debug)]
+pub enum MasterError {
+    /// The FMU has no variable of this name.
+    NoVariable { slave: String, name: String },
+    /// The variable exists but has another type than the call needs.
+    WrongKind { slave: String, name: String, kind: Kind },
+    /// An FMI call returned an error status (the FMU logged why).
+    Fmi {
+        slave: String,
+        call: String,
+        error: Fmi2Error,
+    },
+    /// Packaging, importing or parameter serialisation.
+    Setup(String),
+}
+
+impl MasterError {
+    /// The FMI status of an [`MasterError::Fmi`] error.
+    pub fn fmi(&self) -> Option<&Fmi2Error> {
+        match self {
+            MasterError::Fmi { error, .. } => Some(error),
+            _ => None,
+        }
+    }
+
+    /// The instance name of the slave the error is about, if any.
+    pub fn slave(&self) -> Option<&str> {
+        match self {
+            MasterError::NoVariable { slave, .. }
+            | MasterError::WrongKind { slave, .. }
+            | MasterError::Fmi { slave, .. } => Some(slave),
+            MasterError::Setup(_) => None,
+        }
+    }
+}
+
+impl fmt::Display for MasterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MasterError::NoVariable { slave, name } => write!(f, "{slave}: no variable `{name}`"),
+            MasterError::WrongKind { slave, name, kind } => write!(f, "{slave}: `{name}` is a {kind:?}"),
+            MasterError::Fmi { slave, call, error } => write!(f, "{slave}: {call}: {error}"),
+            MasterError::Setup(s) => f.write_str(s),
+        }
+    }
+}
+
+impl std::error::Error for MasterError {}
+
+// ---------------------------------------------------------------------------------------------
+// One slave with name lookup
+// ---------------------------------------------------------------------------------------------
+
+/// An FMU instance and its variables by name.
+pub struct Slave {
+    pub inst: InstanceCS,
+    pub vars: HashMap<String, Var>,
+    /// The instance name (also the `log` target of its messages in the `fmi` crate).
+    pub name: String,
 }
 
 impl Slave {
-    fn vr(&self, name: &str) -> Result<u32, String> {
-        self.vars
-            .get(name)
-            .map(|v| v.0)
-            .ok_or_else(|| format!("{}: no variable `{name}`", self.name))
+    /// Instantiates with `visible = false, loggingOn = false`: errors are still logged (the
+    /// harness always delivers them), the call trace is not.
+    pub fn new(import: &Fmi2Import, name: &str) -> Result<Slave, MasterError> {
+        let inst = import
+            .instantiate_cs(name, false, false)
+            .map_err(|e| MasterError::Setup(format!("{name}: fmi2Instantiate: {e}")))?;
+        Ok(Slave {
+            inst,
+            vars: variables(import),
+            name: name.to_owned(),
+        })
     }
 
-    fn vrs<const N: usize>(&self, names: [&str; N]) -> Result<[u32; N], String> {
+    fn fail(&self, call: impl Into<String>) -> impl FnOnce(Fmi2Error) -> MasterError + '_ {
+        let call = call.into();
+        move |error| MasterError::Fmi {
+            slave: self.name.clone(),
+            call,
+            error,
+        }
+    }
+
+    pub fn var(&self, name: &str) -> Result<Var, MasterError> {
+        self.vars.get(name).copied().ok_or_else(|| MasterError::NoVariable {
+            slave: self.name.clone(),
+            name: name.to_owned(),
+        })
+    }
+
+    /// The value references of `names`.
+    pub fn vrs<const N: usize>(&self, names: [&str; N]) -> Result<[u32; N], MasterError> {
         let mut out = [0; N];
         for (o, n) in out.iter_mut().zip(names) {
-            *o = self.vr(n)?;
+            *o = self.var(n)?.vr;
         }
         Ok(out)
     }
 
-    fn err(&self, what: &str, e: impl std::fmt::Display) -> String {
-        format!("{}: {what}: {e}", self.name)
+    /// Sets a Real, Integer (rounded towards zero) or Boolean (`!= 0`) variable.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), MasterError> {
+        let v = self.var(name)?;
+        let call = format!("setting {name}");
+        let r = match v.kind {
+            Kind::Real => self.inst.set_real(&[v.vr], &[value]),
+            Kind::Integer => self.inst.set_integer(&[v.vr], &[value as i32]),
+            Kind::Boolean => self.inst.set_boolean(&[v.vr], &[i32::from(value != 0.0)]),
+            Kind::String => {
+                return Err(MasterError::WrongKind {
+                    slave: self.name.clone(),
+                    name: name.to_owned(),
+                    kind: v.kind,
+                })
+            }
+        };
+        r.map(|_| ()).map_err(self.fail(call))
     }
 
-    fn set_real(&mut self, name: &str, x: f64) -> Result<(), String> {
-        let vr = self.vr(name)?;
-        self.inst
-            .set_real(&[vr], &[x])
-            .map(|_| ())
-            .map_err(|e| self.err(name, e))
+    pub fn set_str(&mut self, name: &str, value: &str) -> Result<(), MasterError> {
+        let v = self.var(name)?;
+        let c = CString::new(value).map_err(|e| MasterError::Setup(format!("{}: {name}: {e}", self.name)))?;
+        let r = self.inst.set_string(&[v.vr], &[c]);
+        r.map_err(self.fail(format!("setting {name}")))
     }
 
-    fn set_bool(&mut self, name: &str, b: bool) -> Result<(), String> {
-        let vr = self.vr(name)?;
-        self.inst
-            .set_boolean(&[vr], &[i32::from(b)])
-            .map(|_| ())
-            .map_err(|e| self.err(name, e))
+    /// Reads a Real, Integer or Boolean (1/0) variable as f64.
+    pub fn get(&mut self, name: &str) -> Result<f64, MasterError> {
+        let v = self.var(name)?;
+        let call = format!("reading {name}");
+        match v.kind {
+            Kind::Real => {
+                let mut x = [0.0];
+                let r = self.inst.get_real(&[v.vr], &mut x);
+                r.map_err(self.fail(call))?;
+                Ok(x[0])
+            }
+            Kind::Integer | Kind::Boolean => {
+                let mut x = [0];
+                let r = if v.kind == Kind::Integer {
+                    self.inst.get_integer(&[v.vr], &mut x)
+                } else {
+                    self.inst.get_boolean(&[v.vr], &mut x)
+                };
+                r.map_err(self.fail(call))?;
+                Ok(if v.kind == Kind::Boolean {
+                    f64::from(i32::from(x[0] != 0))
+                } else {
+                    f64::from(x[0])
+                })
+            }
+            Kind::String => Err(MasterError::WrongKind {
+                slave: self.name.clone(),
+                name: name.to_owned(),
+                kind: v.kind,
+            }),
+        }
     }
 
-    fn set_int(&mut self, name: &str, i: i32) -> Result<(), String> {
-        let vr = self.vr(name)?;
-        self.inst
-            .set_integer(&[vr], &[i])
-            .map(|_| ())
-            .map_err(|e| self.err(name, e))
-    }
-
-    fn set_str(&mut self, name: &str, s: &str) -> Result<(), String> {
-        let vr = self.vr(name)?;
-        let c = CString::new(s).map_err(|e| self.err(name, e))?;
-        self.inst.set_string(&[vr], &[c]).map_err(|e| self.err(name, e))
-    }
-
-    fn get<const N: usize>(&mut self, vrs: &[u32; N]) -> Result<[f64; N], String> {
+    /// `fmi2GetReal` of `N` value references.
+    pub fn get_reals<const N: usize>(&mut self, vrs: &[u32; N]) -> Result<[f64; N], MasterError> {
         let mut x = [0.0; N];
-        self.inst
-            .get_real(vrs, &mut x)
-            .map_err(|e| self.err("fmi2GetReal", e))?;
+        let r = self.inst.get_real(vrs, &mut x);
+        r.map_err(self.fail("fmi2GetReal"))?;
         Ok(x)
+    }
+
+    /// `fmi2SetupExperiment` (start 0, no tolerance, the given stop time) and
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_init(&mut self, stop: Option<f64>) -> Result<(), MasterError> {
+        let r = FmiInstance::enter_initialization_mode(&mut self.inst, None, 0.0, stop);
+        r.map(|_| ()).map_err(self.fail("fmi2EnterInitializationMode"))
+    }
+
+    pub fn exit_init(&mut self) -> Result<(), MasterError> {
+        let r = FmiInstance::exit_initialization_mode(&mut self.inst);
+        r.map(|_| ()).map_err(self.fail("fmi2ExitInitializationMode"))
     }
 }
 
-/// Run one spec through the two FMUs written to `fmu_dir`.
-pub fn run_via_fmu(spec: &RunSpec, fmu_dir: &Path) -> Result<RunResult, String> {
-    let (cpath, ppath) = uam_fmus::write_fmus(fmu_dir).map_err(|e| format!("packaging the FMUs: {e}"))?;
-    let cimp: Fmi2Import = fmi::import::from_path(&cpath).map_err(|e| format!("importing {}: {e}", cpath.display()))?;
-    let pimp: Fmi2Import = fmi::import::from_path(&ppath).map_err(|e| format!("importing {}: {e}", ppath.display()))?;
-    let mut ctrl = Slave {
-        inst: cimp
-            .instantiate_cs("controller", false, false)
-            .map_err(|e| format!("controller: {e}"))?,
-        vars: variables(&cimp),
-        name: "UamController",
-    };
-    let mut plant = Slave {
-        inst: pimp
-            .instantiate_cs("plant", false, false)
-            .map_err(|e| format!("plant: {e}"))?,
-        vars: variables(&pimp),
-        name: "UamPlant",
-    };
+// ---------------------------------------------------------------------------------------------
+// The co-simulation
+// ---------------------------------------------------------------------------------------------
 
-    // Parameters: the full parameter sets as JSON, and the named parameters (which override
-    // the fields they name) set to the same values.
-    let cp = spec.controller_params();
-    ctrl.set_str("params_json", &serde_json::to_string(&cp).map_err(|e| e.to_string())?)?;
-    ctrl.set_bool("adaptive", cp.adaptation.law == uam_core::adaptive::LawKind::Kalman)?;
-    ctrl.set_real("adaptation_start", cp.adaptation.start_time)?;
-    ctrl.set_int("kf_preset", uam_fmus::controller::kf_preset::FROM_JSON)?;
-    ctrl.set_bool("feed_forward", cp.feed_forward)?;
-    ctrl.set_bool("velocity_reference", cp.velocity_reference)?;
-    ctrl.set_real("gravity", cp.position.gravity)?;
-    let pp = spec.plant_params();
-    let sc = spec.scenario();
-    let s0 = sc.sample(0.0);
-    plant.set_str("params_json", &serde_json::to_string(&pp).map_err(|e| e.to_string())?)?;
-    plant.set_bool("arm_attached", pp.arm.attached)?;
-    plant.set_real("payload_mass", pp.payload.mass)?;
-    plant.set_bool("noise_enabled", pp.sensors.noise_enabled)?;
-    plant.set_int(
-        "noise_seed",
-        i32::try_from(pp.sensors.seed).map_err(|_| "seed must fit in an FMI Integer")?,
-    )?;
-    plant.set_real("gravity", pp.environment.gravity)?;
-    plant.set_real("integration_step", pp.environment.integration_step)?;
-    for (i, n) in ["start.pE", "start.pN", "start.pU"].into_iter().enumerate() {
-        plant.set_real(n, sc.start[i])?;
+/// Value references of what a [`Record`] needs that is not exchanged anyway.
+struct RecordVrs {
+    gyro: [u32; 3],
+    accel: [u32; 3],
+    actuators: [u32; 5],
+    position: [u32; 3],
+    velocity: [u32; 3],
+    euler: [u32; 3],
+    t_position: [u32; 3],
+    t_euler: [u32; 3],
+    t_omega: [u32; 3],
+    t_acc: [u32; 6],
+    t_q: [u32; 3],
+    t_r_off: [u32; 3],
+    t_mass: [u32; 1],
+    t_g_inv: [u32; 25],
+    cmd: [u32; 5],
+    acc_cmd: [u32; 5],
+    acc: [u32; 5],
+    phi_cmd: [u32; 1],
+    k_hat: [u32; 16],
+    g_hat_inv: [u32; 25],
+    health: u32,
+}
+
+/// The controller and plant FMUs connected by name, playing a scenario.
+pub struct CoSim {
+    pub ctrl: Slave,
+    pub plant: Slave,
+    scenario: Scenario,
+    /// Communication step = the controller's sample period.
+    pub dt: f64,
+    /// Next communication point index (`t_k = k·dt`); a master that restores an FMU state
+    /// sets it to the state's point.
+    pub k: usize,
+    p2c: (Vec<u32>, Vec<u32>),
+    c2p: (Vec<u32>, Vec<u32>),
+    buf: Vec<f64>,
+    reference: [u32; 11],
+    arm: [u32; 3],
+    payload_attached: u32,
+    payload_mass: u32,
+    rec: RecordVrs,
+}
+
+fn flat<const N: usize, const M: usize>(names: [[&'static str; N]; M]) -> Vec<&'static str> {
+    names.concat()
+}
+
+fn vrs_of<const N: usize>(s: &Slave, names: &[&str]) -> Result<[u32; N], MasterError> {
+    let mut out = [0; N];
+    if names.len() != N {
+        return Err(MasterError::Setup(format!(
+            "{} names for {N} value references",
+            names.len()
+        )));
     }
-    plant.set_real("start.theta", s0.theta)?;
-    plant.set_real("start.psi", s0.psi)?;
-    for i in 0..3 {
-        plant.set_real(p::ARM_Q_CMD[i], s0.q_cmd[i])?;
+    for (o, n) in out.iter_mut().zip(names) {
+        *o = s.var(n)?.vr;
     }
-    plant.set_bool(p::PAYLOAD_ATTACHED, s0.payload_attached)?;
-    plant.set_real(p::PAYLOAD_MASS, s0.payload_mass)?;
+    Ok(out)
+}
 
-    let dt = cp.sample_period;
-    let n = (sc.t_end / dt).round() as usize;
-    FmiInstance::enter_initialization_mode(&mut ctrl.inst, None, 0.0, Some(sc.t_end + dt))
-        .map_err(|e| ctrl.err("init", e))?;
-    FmiInstance::enter_initialization_mode(&mut plant.inst, None, 0.0, Some(sc.t_end))
-        .map_err(|e| plant.err("init", e))?;
-    FmiInstance::exit_initialization_mode(&mut ctrl.inst).map_err(|e| ctrl.err("init", e))?;
-    FmiInstance::exit_initialization_mode(&mut plant.inst).map_err(|e| plant.err("init", e))?;
-
-    // Connections by name.
-    let (mut p2c, mut c2p) = ((Vec::new(), Vec::new()), (Vec::new(), Vec::new()));
-    let mut names: Vec<_> = ctrl.vars.iter().map(|(k, v)| (k.clone(), *v)).collect();
-    names.sort_by_key(|(_, v)| v.0);
-    for (name, (cvr, creal, ccaus)) in names {
-        let Some(&(pvr, preal, pcaus)) = plant.vars.get(&name) else {
-            continue;
+impl CoSim {
+    /// Both FMUs instantiated (instance names `<name>.controller`, `<name>.plant`) and
+    /// connected by name, not parameterised or initialised.
+    pub fn instantiate(
+        spec: &RunSpec,
+        name: &str,
+        controller: &Fmi2Import,
+        plant: &Fmi2Import,
+    ) -> Result<CoSim, MasterError> {
+        let ctrl = Slave::new(controller, &format!("{name}.controller"))?;
+        let plant = Slave::new(plant, &format!("{name}.plant"))?;
+        // Connections: every controller input that is a plant output, and vice versa.
+        let (mut p2c, mut c2p) = ((Vec::new(), Vec::new()), (Vec::new(), Vec::new()));
+        let mut names: Vec<_> = ctrl.vars.iter().collect();
+        names.sort_by_key(|(_, v)| v.vr);
+        for (n, cv) in names {
+            let Some(pv) = plant.vars.get(n) else { continue };
+            match (cv.causality, pv.causality) {
+                (Role::Input, Role::Output) => {
+                    p2c.0.push(pv.vr);
+                    p2c.1.push(cv.vr);
+                }
+                (Role::Output, Role::Input) => {
+                    c2p.0.push(cv.vr);
+                    c2p.1.push(pv.vr);
+                }
+                _ => continue,
+            }
+            if cv.kind != Kind::Real || pv.kind != Kind::Real {
+                return Err(MasterError::Setup(format!(
+                    "connection {n}: only Real ports are connected"
+                )));
+            }
+        }
+        let reference = ctrl.vrs([
+            p::REF_P[0],
+            p::REF_P[1],
+            p::REF_P[2],
+            p::REF_THETA,
+            p::REF_PSI,
+            p::REF_V[0],
+            p::REF_V[1],
+            p::REF_V[2],
+            p::REF_A[0],
+            p::REF_A[1],
+            p::REF_A[2],
+        ])?;
+        let arm = plant.vrs(p::ARM_Q_CMD)?;
+        let [payload_attached, payload_mass] = plant.vrs([p::PAYLOAD_ATTACHED, p::PAYLOAD_MASS])?;
+        let rec = RecordVrs {
+            gyro: plant.vrs(p::SENS_GYRO)?,
+            accel: plant.vrs(p::SENS_ACCEL)?,
+            actuators: plant.vrs(p::SENS_ACT)?,
+            position: plant.vrs(p::SENS_P)?,
+            velocity: plant.vrs(p::SENS_V)?,
+            euler: plant.vrs(p::SENS_EULER)?,
+            t_position: plant.vrs(p::TRUTH_P)?,
+            t_euler: plant.vrs(p::TRUTH_EULER)?,
+            t_omega: plant.vrs(p::TRUTH_OMEGA)?,
+            t_acc: plant.vrs(p::TRUTH_ACC)?,
+            t_q: plant.vrs(p::TRUTH_Q)?,
+            t_r_off: plant.vrs(p::TRUTH_R_OFF)?,
+            t_mass: plant.vrs([p::TRUTH_MASS])?,
+            t_g_inv: vrs_of(&plant, &flat(p::G_TRUE_INV))?,
+            cmd: ctrl.vrs(p::CMD_ACT)?,
+            acc_cmd: ctrl.vrs(p::CTRL_ACC_CMD)?,
+            acc: ctrl.vrs(p::CTRL_ACC)?,
+            phi_cmd: ctrl.vrs([p::CTRL_PHI_CMD])?,
+            k_hat: ctrl.vrs(p::K_HAT)?,
+            g_hat_inv: vrs_of(&ctrl, &flat(p::G_HAT_INV))?,
+            health: ctrl.var(p::CTRL_HEALTH)?.vr,
         };
-        if !(creal && preal) {
-            continue;
-        }
-        match (ccaus, pcaus) {
-            (Role::Input, Role::Output) => {
-                p2c.0.push(pvr);
-                p2c.1.push(cvr);
-            }
-            (Role::Output, Role::Input) => {
-                c2p.0.push(cvr);
-                c2p.1.push(pvr);
-            }
-            _ => {}
-        }
+        let buf = vec![0.0; p2c.0.len().max(c2p.0.len())];
+        Ok(CoSim {
+            ctrl,
+            plant,
+            scenario: spec.scenario(),
+            dt: spec.controller_params().sample_period,
+            k: 0,
+            p2c,
+            c2p,
+            buf,
+            reference,
+            arm,
+            payload_attached,
+            payload_mass,
+            rec,
+        })
     }
-    let r_vr = ctrl.vrs([
-        p::REF_P[0],
-        p::REF_P[1],
-        p::REF_P[2],
-        p::REF_THETA,
-        p::REF_PSI,
-        p::REF_V[0],
-        p::REF_V[1],
-        p::REF_V[2],
-        p::REF_A[0],
-        p::REF_A[1],
-        p::REF_A[2],
-    ])?;
-    let arm_vr = plant.vrs(p::ARM_Q_CMD)?;
-    let [att_vr, mass_vr] = plant.vrs([p::PAYLOAD_ATTACHED, p::PAYLOAD_MASS])?;
-    // What a Record needs, read back from the outputs.
-    let sens = (
-        plant.vrs(p::SENS_GYRO)?,
-        plant.vrs(p::SENS_ACCEL)?,
-        plant.vrs(p::SENS_ACT)?,
-        plant.vrs(p::SENS_P)?,
-        plant.vrs(p::SENS_V)?,
-        plant.vrs(p::SENS_EULER)?,
-    );
-    let truth = (
-        plant.vrs(p::TRUTH_P)?,
-        plant.vrs(p::TRUTH_EULER)?,
-        plant.vrs(p::TRUTH_OMEGA)?,
-        plant.vrs(p::TRUTH_ACC)?,
-        plant.vrs(p::TRUTH_Q)?,
-        plant.vrs(p::TRUTH_R_OFF)?,
-        plant.vrs([p::TRUTH_MASS])?,
-        plant.vrs(p::G_TRUE_INV.concat().try_into().map_err(|_| "G_TRUE_INV")?)?,
-    );
-    let outs = (
-        ctrl.vrs(p::CMD_ACT)?,
-        ctrl.vrs(p::CTRL_ACC_CMD)?,
-        ctrl.vrs(p::CTRL_ACC)?,
-        ctrl.vrs([p::CTRL_PHI_CMD])?,
-        ctrl.vrs(p::K_HAT)?,
-        ctrl.vrs(p::G_HAT_INV.concat().try_into().map_err(|_| "G_HAT_INV")?)?,
-        ctrl.vr(p::CTRL_HEALTH)?,
-    );
-    let mut buf = vec![0.0; p2c.0.len().max(c2p.0.len())];
-    let mut records = Vec::with_capacity(n + 1);
-    let mut monitor = LossMonitor::default();
-    let mut lost = None;
-    for k in 0..=n {
-        let t = k as f64 * dt;
-        let s = sc.sample(t);
-        let m = p2c.0.len();
-        plant
-            .inst
-            .get_real(&p2c.0, &mut buf[..m])
-            .map_err(|e| plant.err("fmi2GetReal", e))?;
-        ctrl.inst
-            .set_real(&p2c.1, &buf[..m])
-            .map_err(|e| ctrl.err("fmi2SetReal", e))?;
-        let r = [
+
+    /// Sets the parameters that reproduce `spec`: the full parameter sets as `params_json`,
+    /// the named parameters (which override the fields they name) to the same values, the
+    /// plant's start pose and the scenario's initial plant inputs (they set the trim pose).
+    pub fn set_parameters(&mut self, spec: &RunSpec) -> Result<(), MasterError> {
+        let b = |x: bool| f64::from(u8::from(x));
+        let cp = spec.controller_params();
+        let c = &mut self.ctrl;
+        c.set_str("params_json", &json(&cp)?)?;
+        c.set("adaptive", b(cp.adaptation.law == uam_core::adaptive::LawKind::Kalman))?;
+        c.set("adaptation_start", cp.adaptation.start_time)?;
+        c.set("kf_preset", f64::from(uam_fmus::controller::kf_preset::FROM_JSON))?;
+        c.set("feed_forward", b(cp.feed_forward))?;
+        c.set("velocity_reference", b(cp.velocity_reference))?;
+        c.set("gravity", cp.position.gravity)?;
+        let pp = spec.plant_params();
+        let s0 = self.scenario.sample(0.0);
+        let start = self.scenario.start;
+        let seed = i32::try_from(pp.sensors.seed)
+            .map_err(|_| MasterError::Setup("the noise seed must fit in an FMI Integer".into()))?;
+        let pl = &mut self.plant;
+        pl.set_str("params_json", &json(&pp)?)?;
+        pl.set("arm_attached", b(pp.arm.attached))?;
+        pl.set("payload_mass", pp.payload.mass)?;
+        pl.set("noise_enabled", b(pp.sensors.noise_enabled))?;
+        pl.set("noise_seed", f64::from(seed))?;
+        pl.set("gravity", pp.environment.gravity)?;
+        pl.set("integration_step", pp.environment.integration_step)?;
+        for (i, n) in ["start.pE", "start.pN", "start.pU"].into_iter().enumerate() {
+            pl.set(n, start[i])?;
+        }
+        pl.set("start.theta", s0.theta)?;
+        pl.set("start.psi", s0.psi)?;
+        for i in 0..3 {
+            pl.set(p::ARM_Q_CMD[i], s0.q_cmd[i])?;
+        }
+        pl.set(p::PAYLOAD_ATTACHED, b(s0.payload_attached))?;
+        pl.set(p::PAYLOAD_MASS, s0.payload_mass)
+    }
+
+    /// Initialises both FMUs for the scenario: the plant's stop time is the scenario's end,
+    /// the controller's one step later (it also samples at `t_end`, the last row).
+    pub fn initialise(&mut self) -> Result<(), MasterError> {
+        let t_end = self.scenario.t_end;
+        self.ctrl.enter_init(Some(t_end + self.dt))?;
+        self.plant.enter_init(Some(t_end))?;
+        self.ctrl.exit_init()?;
+        self.plant.exit_init()
+    }
+
+    /// Number of communication points of the scenario (rows of a run that keeps control).
+    pub fn rows(&self) -> usize {
+        (self.scenario.t_end / self.dt).round() as usize + 1
+    }
+
+    /// Number of connections (plant → controller, controller → plant).
+    pub fn connections(&self) -> (usize, usize) {
+        (self.p2c.0.len(), self.c2p.0.len())
+    }
+
+    pub fn time(&self) -> f64 {
+        self.k as f64 * self.dt
+    }
+
+    /// Everything at the current communication point up to (not including) the plant's step:
+    /// afterwards the outputs of both slaves describe `t_k` as a native [`Record`] does.
+    pub fn exchange_and_step_controller(&mut self) -> Result<(), MasterError> {
+        let t = self.time();
+        let s = self.scenario.sample(t);
+        let n = self.p2c.0.len();
+        let r = self.plant.inst.get_real(&self.p2c.0, &mut self.buf[..n]);
+        r.map_err(self.plant.fail("fmi2GetReal"))?;
+        let r = self.ctrl.inst.set_real(&self.p2c.1, &self.buf[..n]);
+        r.map_err(self.ctrl.fail("fmi2SetReal"))?;
+        let reference = [
             s.p_enu[0], s.p_enu[1], s.p_enu[2], s.theta, s.psi, s.v_enu[0], s.v_enu[1], s.v_enu[2], s.a_enu[0],
             s.a_enu[1], s.a_enu[2],
         ];
-        ctrl.inst.set_real(&r_vr, &r).map_err(|e| ctrl.err("fmi2SetReal", e))?;
-        ctrl.inst
-            .do_step(t, dt, true)
-            .map_err(|e| ctrl.err(&format!("fmi2DoStep at t = {t}"), e))?;
-        let m = c2p.0.len();
-        ctrl.inst
-            .get_real(&c2p.0, &mut buf[..m])
-            .map_err(|e| ctrl.err("fmi2GetReal", e))?;
-        plant
+        let r = self.ctrl.inst.set_real(&self.reference, &reference);
+        r.map_err(self.ctrl.fail("fmi2SetReal"))?;
+        let r = self.ctrl.inst.do_step(t, self.dt, true);
+        r.map_err(self.ctrl.fail(format!("fmi2DoStep at t = {t}")))?;
+        let n = self.c2p.0.len();
+        let r = self.ctrl.inst.get_real(&self.c2p.0, &mut self.buf[..n]);
+        r.map_err(self.ctrl.fail("fmi2GetReal"))?;
+        let r = self.plant.inst.set_real(&self.c2p.1, &self.buf[..n]);
+        r.map_err(self.plant.fail("fmi2SetReal"))?;
+        let r = self.plant.inst.set_real(&self.arm, &s.q_cmd);
+        r.map_err(self.plant.fail("fmi2SetReal"))?;
+        let r = self
+            .plant
             .inst
-            .set_real(&c2p.1, &buf[..m])
-            .map_err(|e| plant.err("fmi2SetReal", e))?;
-        plant
-            .inst
-            .set_real(&arm_vr, &s.q_cmd)
-            .map_err(|e| plant.err("fmi2SetReal", e))?;
-        plant
-            .inst
-            .set_boolean(&[att_vr], &[i32::from(s.payload_attached)])
-            .map_err(|e| plant.err("fmi2SetBoolean", e))?;
-        plant
-            .inst
-            .set_real(&[mass_vr], &[s.payload_mass])
-            .map_err(|e| plant.err("fmi2SetReal", e))?;
+            .set_boolean(&[self.payload_attached], &[i32::from(s.payload_attached)]);
+        r.map_err(self.plant.fail("fmi2SetBoolean"))?;
+        let r = self.plant.inst.set_real(&[self.payload_mass], &[s.payload_mass]);
+        r.map_err(self.plant.fail("fmi2SetReal"))?;
+        Ok(())
+    }
 
-        let act = |a: [f64; 5]| Actuators::from_array(a);
+    /// The plant's `doStep` from `t_k` to `t_{k+1}`.
+    pub fn step_plant(&mut self) -> Result<(), MasterError> {
+        let t = self.time();
+        let r = self.plant.inst.do_step(t, self.dt, true);
+        r.map_err(self.plant.fail(format!("fmi2DoStep at t = {t}")))?;
+        self.k += 1;
+        Ok(())
+    }
+
+    /// `n` whole communication steps (both FMUs step).
+    pub fn advance(&mut self, n: usize) -> Result<(), MasterError> {
+        for _ in 0..n {
+            self.exchange_and_step_controller()?;
+            self.step_plant()?;
+        }
+        Ok(())
+    }
+
+    /// The [`Record`] of the current communication point, read from the FMUs' outputs (call
+    /// after [`CoSim::exchange_and_step_controller`]). The controller's internal `u0`/`u_cmd`
+    /// are not ports and stay zero; `theta_cmd`/`psi_cmd` are the reference's.
+    pub fn record(&mut self) -> Result<Record, MasterError> {
+        let t = self.time();
+        let s = self.scenario.sample(t);
+        let v = &self.rec;
+        let (pl, c) = (&mut self.plant, &mut self.ctrl);
         let sensors = SensorReadings {
-            gyro: plant.get(&sens.0)?,
-            accel: plant.get(&sens.1)?,
-            actuators: act(plant.get(&sens.2)?),
-            position: plant.get(&sens.3)?,
-            velocity: plant.get(&sens.4)?,
-            euler: plant.get(&sens.5)?,
-            q: plant.get(&truth.4)?,
+            gyro: pl.get_reals(&v.gyro)?,
+            accel: pl.get_reals(&v.accel)?,
+            actuators: Actuators::from_array(pl.get_reals(&v.actuators)?),
+            position: pl.get_reals(&v.position)?,
+            velocity: pl.get_reals(&v.velocity)?,
+            euler: pl.get_reals(&v.euler)?,
+            q: pl.get_reals(&v.t_q)?,
         };
-        let g_inv: [f64; 25] = plant.get(&truth.7)?;
-        let truth_row = TruthRow {
-            position: plant.get(&truth.0)?,
-            euler: plant.get(&truth.1)?,
-            omega: plant.get(&truth.2)?,
-            acc: plant.get(&truth.3)?,
-            q: plant.get(&truth.4)?,
-            r_off: plant.get(&truth.5)?,
-            mass: plant.get(&truth.6)?[0],
-            g_inv: Matrix5::from_row_slice(&g_inv),
+        let truth = TruthRow {
+            position: pl.get_reals(&v.t_position)?,
+            euler: pl.get_reals(&v.t_euler)?,
+            omega: pl.get_reals(&v.t_omega)?,
+            acc: pl.get_reals(&v.t_acc)?,
+            q: pl.get_reals(&v.t_q)?,
+            r_off: pl.get_reals(&v.t_r_off)?,
+            mass: pl.get_reals(&v.t_mass)?[0],
+            g_inv: Matrix5::from_row_slice(&pl.get_reals(&v.t_g_inv)?),
         };
         let mut health = [0i32];
-        ctrl.inst
-            .get_integer(&[outs.6], &mut health)
-            .map_err(|e| ctrl.err("fmi2GetInteger", e))?;
-        let g_hat: [f64; 25] = ctrl.get(&outs.5)?;
-        let out = ControllerOutput {
-            actuator_cmd: act(ctrl.get(&outs.0)?),
-            acc_cmd: Vector5::from(ctrl.get(&outs.1)?),
-            acc_filtered: Vector5::from(ctrl.get(&outs.2)?),
+        let r = c.inst.get_integer(&[v.health], &mut health);
+        r.map_err(c.fail("fmi2GetInteger"))?;
+        let ctrl = ControllerOutput {
+            actuator_cmd: Actuators::from_array(c.get_reals(&v.cmd)?),
+            acc_cmd: Vector5::from(c.get_reals(&v.acc_cmd)?),
+            acc_filtered: Vector5::from(c.get_reals(&v.acc)?),
             u0: Vector5::zeros(),
             u_cmd: Vector5::zeros(),
-            phi_cmd: ctrl.get(&outs.3)?[0],
+            phi_cmd: c.get_reals(&v.phi_cmd)?[0],
             theta_cmd: s.theta,
             psi_cmd: s.psi,
-            k_hat: ctrl.get(&outs.4)?,
-            g_inv_hat: Matrix5::from_row_slice(&g_hat),
+            k_hat: c.get_reals(&v.k_hat)?,
+            g_inv_hat: Matrix5::from_row_slice(&c.get_reals(&v.g_hat_inv)?),
             health: Health::from_bits(health[0] as u32),
             time: t,
         };
-        let rec = Record {
+        Ok(Record {
             time: t,
             reference: s,
             sensors,
-            truth: truth_row,
-            ctrl: out,
-        };
+            truth,
+            ctrl,
+        })
+    }
+}
+
+fn json<T: serde::Serialize>(x: &T) -> Result<String, MasterError> {
+    serde_json::to_string(x).map_err(|e| MasterError::Setup(e.to_string()))
+}
+
+/// Run one spec through the two FMUs written to `fmu_dir`.
+pub fn run_via_fmu(spec: &RunSpec, fmu_dir: &Path) -> Result<RunResult, MasterError> {
+    let setup = MasterError::Setup;
+    let (cpath, ppath) = uam_fmus::write_fmus(fmu_dir).map_err(|e| setup(format!("packaging the FMUs: {e}")))?;
+    let import = |path: &Path| -> Result<Fmi2Import, MasterError> {
+        fmi::import::from_path(path).map_err(|e| setup(format!("importing {}: {e}", path.display())))
+    };
+    let (cimp, pimp) = (import(&cpath)?, import(&ppath)?);
+    let mut sim = CoSim::instantiate(spec, "uam", &cimp, &pimp)?;
+    sim.set_parameters(spec)?;
+    sim.initialise()?;
+
+    let rows = sim.rows();
+    let mut records = Vec::with_capacity(rows);
+    let mut monitor = LossMonitor::default();
+    let mut lost = None;
+    for k in 0..rows {
+        sim.exchange_and_step_controller()?;
+        let rec = sim.record()?;
         records.push(rec);
         if let Some(reason) = check_loss(&mut monitor, &rec) {
-            lost = Some((t, reason));
+            lost = Some((rec.time, reason));
             break;
         }
-        if k == n {
+        if k + 1 == rows {
             break;
         }
-        if plant.inst.do_step(t, dt, true).is_err() {
+        if sim.step_plant().is_err() {
             // The plant discards a step whose state would become non-finite.
-            lost = Some((t, LossReason::NotFinite));
+            lost = Some((rec.time, LossReason::NotFinite));
             break;
         }
     }

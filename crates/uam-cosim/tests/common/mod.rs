@@ -1,27 +1,19 @@
-//! A small FMI 2.0 master on the `fmi` crate: loads `UamController.fmu` and `UamPlant.fmu`,
-//! connects them **by matching names** (from the two modelDescriptions, no list of names) and
-//! runs them in the native runner's loop order, so that results compare with
-//! `uam::runner::run` row by row.
-//!
-//! Loop at every communication point `t_k = k·T` (Gauss–Seidel, controller first):
-//! plant outputs → controller inputs; scenario reference → controller; controller `doStep`;
-//! controller outputs → plant inputs; scenario arm/payload → plant; record a row; plant
-//! `doStep` (not after the last row).
+//! Test support on the project's FMI 2.0 master [`uam::via_fmu::CoSim`] (the one `uam run
+//! --via fmu` uses): the FMUs packaged once per test binary, a capture of what they log, the
+//! parameters of a run as *named* FMU parameters (checked in-process to reproduce the spec),
+//! and columns read from any ports, so that results compare with `uam::runner::run` row by
+//! row.
 
 #![allow(dead_code)]
 
-use std::collections::HashMap;
 use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::{Causality, ScalarVariableElement};
-use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use fmi::traits::{FmiImport, FmiInstance};
+use fmi::fmi2::instance::Common;
 use uam::runner::{Record, RunSpec};
-use uam_core::scenario::Scenario;
+pub use uam::via_fmu::{CoSim, Kind, MasterError, Role, Slave, Var};
 use uam_fmi::variables::VarType;
 use uam_fmi::Fmi2Model;
 use uam_fmus::{ControllerFmu, PlantFmu};
@@ -89,143 +81,6 @@ pub fn messages(instance: &str) -> Vec<(log::Level, String)> {
         .filter(|(name, _, _)| name == instance)
         .map(|(_, level, msg)| (*level, msg.clone()))
         .collect()
-}
-
-// ---------------------------------------------------------------------------------------------
-// One slave with name lookup
-// ---------------------------------------------------------------------------------------------
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-/// The causalities a master cares about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Role {
-    Input,
-    Output,
-    Parameter,
-    Other,
-}
-
-#[derive(Clone, Copy, Debug)]
-pub struct Var {
-    pub vr: u32,
-    pub kind: Kind,
-    pub causality: Role,
-}
-
-/// The variables of an FMU by name, from its modelDescription.xml.
-pub fn variables(import: &Fmi2Import) -> HashMap<String, Var> {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .map(|v| {
-            let kind = match v.elem {
-                ScalarVariableElement::Real(_) => Kind::Real,
-                ScalarVariableElement::Integer(_) => Kind::Integer,
-                ScalarVariableElement::Boolean(_) => Kind::Boolean,
-                _ => Kind::String,
-            };
-            let var = Var {
-                vr: v.value_reference,
-                kind,
-                causality: match v.causality {
-                    Causality::Input => Role::Input,
-                    Causality::Output => Role::Output,
-                    Causality::Parameter => Role::Parameter,
-                    _ => Role::Other,
-                },
-            };
-            (v.name.clone(), var)
-        })
-        .collect()
-}
-
-pub struct Slave {
-    pub inst: InstanceCS,
-    pub vars: HashMap<String, Var>,
-    pub name: String,
-}
-
-impl Slave {
-    /// A slave with `loggingOn = false`: errors are still logged (the harness always delivers
-    /// them), the call trace is not.
-    pub fn new(import: &Fmi2Import, name: &str) -> Slave {
-        Slave {
-            inst: import.instantiate_cs(name, false, false).expect("fmi2Instantiate"),
-            vars: variables(import),
-            name: name.to_owned(),
-        }
-    }
-
-    pub fn var(&self, name: &str) -> Var {
-        *self
-            .vars
-            .get(name)
-            .unwrap_or_else(|| panic!("{}: no variable {name}", self.name))
-    }
-
-    /// Sets a Real, Integer (rounded) or Boolean (`!= 0`) variable.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<Fmi2Res, Fmi2Error> {
-        let v = self.var(name);
-        match v.kind {
-            Kind::Real => self.inst.set_real(&[v.vr], &[value]),
-            Kind::Integer => self.inst.set_integer(&[v.vr], &[value as i32]),
-            Kind::Boolean => self.inst.set_boolean(&[v.vr], &[i32::from(value != 0.0)]),
-            Kind::String => panic!("{name} is a String"),
-        }
-    }
-
-    pub fn set_str(&mut self, name: &str, value: &str) -> Result<(), Fmi2Error> {
-        let v = self.var(name);
-        self.inst.set_string(&[v.vr], &[CString::new(value).unwrap()])
-    }
-
-    /// Reads a Real, Integer or Boolean (1/0) variable as f64.
-    pub fn get(&mut self, name: &str) -> f64 {
-        let v = self.var(name);
-        read(&mut self.inst, v).unwrap_or_else(|e| panic!("{}: reading {name}: {e}", self.name))
-    }
-
-    pub fn enter_init(&mut self, stop: Option<f64>) {
-        FmiInstance::enter_initialization_mode(&mut self.inst, None, 0.0, stop).expect("enter initialization mode");
-    }
-
-    pub fn exit_init(&mut self) {
-        FmiInstance::exit_initialization_mode(&mut self.inst).expect("exit initialization mode");
-    }
-}
-
-fn read(inst: &mut InstanceCS, v: Var) -> Result<f64, Fmi2Error> {
-    Ok(match v.kind {
-        Kind::Real => {
-            let mut x = [0.0];
-            inst.get_real(&[v.vr], &mut x)?;
-            x[0]
-        }
-        Kind::Integer => {
-            let mut x = [0];
-            inst.get_integer(&[v.vr], &mut x)?;
-            f64::from(x[0])
-        }
-        Kind::Boolean => {
-            let mut x = [0];
-            inst.get_boolean(&[v.vr], &mut x)?;
-            if x[0] != 0 {
-                1.0
-            } else {
-                0.0
-            }
-        }
-        Kind::String => panic!("String variables are not columns"),
-    })
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -337,203 +192,74 @@ fn apply_in_process<M: Fmi2Model>(values: &[(&str, Value)]) -> M {
 }
 
 fn set_value(s: &mut Slave, name: &str, value: &Value) {
-    match value {
-        Value::Num(x) => s.set(name, *x).map(|_| ()),
+    ok(match value {
+        Value::Num(x) => s.set(name, *x),
         Value::Str(x) => s.set_str(name, x),
-    }
-    .unwrap_or_else(|e| panic!("{}: setting {name}: {e}", s.name));
+    });
 }
 
 // ---------------------------------------------------------------------------------------------
 // The co-simulation
 // ---------------------------------------------------------------------------------------------
 
-/// Two slaves connected by name, playing a scenario.
-pub struct CoSim {
-    pub ctrl: Slave,
-    pub plant: Slave,
-    scenario: Scenario,
-    pub dt: f64,
-    /// Next communication point index.
-    pub k: usize,
-    p2c: (Vec<u32>, Vec<u32>),
-    c2p: (Vec<u32>, Vec<u32>),
-    buf: Vec<f64>,
-    reference: [u32; 11],
-    arm: [u32; 3],
-    payload_attached: u32,
-    payload_mass: u32,
+/// `r`'s value, or a panic that quotes the error and what the slave it names logged.
+#[track_caller]
+pub fn ok<T>(r: Result<T, MasterError>) -> T {
+    r.unwrap_or_else(|e| {
+        let logged = e.slave().map(messages).unwrap_or_default();
+        panic!("{e}; logged: {logged:?}")
+    })
 }
 
-/// The value references of `names` in `s`.
-fn vrs<const N: usize>(s: &Slave, names: [&str; N]) -> [u32; N] {
-    names.map(|n| s.var(n).vr)
+/// A slave of `import` (see [`Slave::new`]).
+pub fn slave(import: &Fmi2Import, name: &str) -> Slave {
+    ok(Slave::new(import, name))
 }
 
-impl CoSim {
-    /// Instantiates, parameterises and initialises both FMUs for `spec` (instance names
-    /// `<name>.controller`, `<name>.plant`).
-    pub fn new(spec: &RunSpec, name: &str) -> CoSim {
-        let f = fmus();
-        Self::with_imports(spec, name, &f.controller, &f.plant)
-    }
+/// Both FMUs for `spec`, parameterised by [`fmu_parameters`] and initialised.
+pub fn cosim(spec: &RunSpec, name: &str) -> CoSim {
+    let f = fmus();
+    cosim_with(spec, name, &f.controller, &f.plant)
+}
 
-    /// [`CoSim::new`] with given imports (e.g. one `Arc` clone per thread).
-    pub fn with_imports(spec: &RunSpec, name: &str, controller: &Fmi2Import, plant: &Fmi2Import) -> CoSim {
-        let mut sim = Self::instantiate(spec, name, controller, plant);
-        let (cpar, ppar) = fmu_parameters(spec);
-        // Parameters and the scenario's initial plant inputs (they set the trim pose).
-        for (n, v) in &cpar {
-            set_value(&mut sim.ctrl, n, v);
-        }
-        for (n, v) in &ppar {
-            set_value(&mut sim.plant, n, v);
-        }
-        let t_end = sim.scenario.t_end;
-        // The controller also samples at t_end (the native runner's last row): a step to t_end + T.
-        sim.ctrl.enter_init(Some(t_end + sim.dt));
-        sim.plant.enter_init(Some(t_end));
-        sim.ctrl.exit_init();
-        sim.plant.exit_init();
-        sim
+/// [`cosim`] with given imports (e.g. one `Arc` clone per thread).
+pub fn cosim_with(spec: &RunSpec, name: &str, controller: &Fmi2Import, plant: &Fmi2Import) -> CoSim {
+    let mut sim = ok(CoSim::instantiate(spec, name, controller, plant));
+    let (cpar, ppar) = fmu_parameters(spec);
+    for (n, v) in &cpar {
+        set_value(&mut sim.ctrl, n, v);
     }
-
-    /// Both FMUs instantiated and connected by name, not initialised (for restoring a
-    /// serialized state into fresh instances).
-    pub fn instantiate(spec: &RunSpec, name: &str, controller: &Fmi2Import, plant: &Fmi2Import) -> CoSim {
-        let scenario = spec.scenario();
-        let ctrl = Slave::new(controller, &format!("{name}.controller"));
-        let plant = Slave::new(plant, &format!("{name}.plant"));
-        // Connections: every controller input that is a plant output, and vice versa.
-        let (mut p2c, mut c2p) = ((Vec::new(), Vec::new()), (Vec::new(), Vec::new()));
-        let mut names: Vec<_> = ctrl.vars.iter().collect();
-        names.sort_by_key(|(_, v)| v.vr);
-        for (n, cv) in names {
-            let Some(pv) = plant.vars.get(n) else { continue };
-            match (cv.causality, pv.causality) {
-                (Role::Input, Role::Output) => {
-                    p2c.0.push(pv.vr);
-                    p2c.1.push(cv.vr);
-                }
-                (Role::Output, Role::Input) => {
-                    c2p.0.push(cv.vr);
-                    c2p.1.push(pv.vr);
-                }
-                _ => continue,
-            }
-            assert!(cv.kind == Kind::Real && pv.kind == Kind::Real, "{n}");
-        }
-        use uam_core::ports as p;
-        let reference = vrs(
-            &ctrl,
-            [
-                p::REF_P[0],
-                p::REF_P[1],
-                p::REF_P[2],
-                p::REF_THETA,
-                p::REF_PSI,
-                p::REF_V[0],
-                p::REF_V[1],
-                p::REF_V[2],
-                p::REF_A[0],
-                p::REF_A[1],
-                p::REF_A[2],
-            ],
-        );
-        let arm = vrs(&plant, p::ARM_Q_CMD);
-        let [payload_attached, payload_mass] = vrs(&plant, [p::PAYLOAD_ATTACHED, p::PAYLOAD_MASS]);
-        let buf = vec![0.0; p2c.0.len().max(c2p.0.len())];
-        CoSim {
-            ctrl,
-            plant,
-            scenario,
-            dt: spec.controller_params().sample_period,
-            k: 0,
-            p2c,
-            c2p,
-            buf,
-            reference,
-            arm,
-            payload_attached,
-            payload_mass,
-        }
+    for (n, v) in &ppar {
+        set_value(&mut sim.plant, n, v);
     }
+    ok(sim.initialise());
+    sim
+}
 
-    /// Number of connections (plant → controller, controller → plant).
-    pub fn connections(&self) -> (usize, usize) {
-        (self.p2c.0.len(), self.c2p.0.len())
+/// `n` whole communication steps.
+pub fn advance(sim: &mut CoSim, n: usize) {
+    ok(sim.advance(n));
+}
+
+/// Like [`advance`], recording `columns` at each communication point.
+pub fn trace(sim: &mut CoSim, n: usize, columns: &Columns) -> Vec<Vec<f64>> {
+    let mut rows = Vec::with_capacity(n);
+    for _ in 0..n {
+        ok(sim.exchange_and_step_controller());
+        rows.push(columns.read(sim));
+        ok(sim.step_plant());
     }
+    rows
+}
 
-    pub fn time(&self) -> f64 {
-        self.k as f64 * self.dt
-    }
-
-    /// Everything at the current communication point up to (not including) the plant's step:
-    /// afterwards the outputs of both slaves describe `t_k` as a native [`Record`] does.
-    pub fn exchange_and_step_controller(&mut self) {
-        let t = self.time();
-        let s = self.scenario.sample(t);
-        let n = self.p2c.0.len();
-        self.plant.inst.get_real(&self.p2c.0, &mut self.buf[..n]).unwrap();
-        self.ctrl.inst.set_real(&self.p2c.1, &self.buf[..n]).unwrap();
-        let r = [
-            s.p_enu[0], s.p_enu[1], s.p_enu[2], s.theta, s.psi, s.v_enu[0], s.v_enu[1], s.v_enu[2], s.a_enu[0],
-            s.a_enu[1], s.a_enu[2],
-        ];
-        self.ctrl.inst.set_real(&self.reference, &r).unwrap();
-        if let Err(e) = self.ctrl.inst.do_step(t, self.dt, true) {
-            panic!("controller doStep at t = {t}: {e}: {:?}", messages(&self.ctrl.name));
-        }
-        let n = self.c2p.0.len();
-        self.ctrl.inst.get_real(&self.c2p.0, &mut self.buf[..n]).unwrap();
-        self.plant.inst.set_real(&self.c2p.1, &self.buf[..n]).unwrap();
-        self.plant.inst.set_real(&self.arm, &s.q_cmd).unwrap();
-        self.plant
-            .inst
-            .set_boolean(&[self.payload_attached], &[i32::from(s.payload_attached)])
-            .unwrap();
-        self.plant
-            .inst
-            .set_real(&[self.payload_mass], &[s.payload_mass])
-            .unwrap();
-    }
-
-    pub fn step_plant(&mut self) {
-        let t = self.time();
-        if let Err(e) = self.plant.inst.do_step(t, self.dt, true) {
-            panic!("plant doStep at t = {t}: {e}: {:?}", messages(&self.plant.name));
-        }
-        self.k += 1;
-    }
-
-    /// `n` whole communication steps (both FMUs step).
-    pub fn advance(&mut self, n: usize) {
-        for _ in 0..n {
-            self.exchange_and_step_controller();
-            self.step_plant();
-        }
-    }
-
-    /// Like [`CoSim::advance`], recording `columns` at each communication point.
-    pub fn trace(&mut self, n: usize, columns: &Columns) -> Vec<Vec<f64>> {
-        let mut rows = Vec::with_capacity(n);
-        for _ in 0..n {
-            self.exchange_and_step_controller();
-            rows.push(columns.read(self));
-            self.step_plant();
-        }
-        rows
-    }
-
-    /// Runs `rows` communication points; `record(k, self)` sees each one before the plant
-    /// steps. The plant does not step after the last row (as in the native runner).
-    pub fn run(&mut self, rows: usize, mut record: impl FnMut(&mut CoSim)) {
-        for i in 0..rows {
-            self.exchange_and_step_controller();
-            record(self);
-            if i + 1 < rows {
-                self.step_plant();
-            }
+/// Runs `rows` communication points; `record(sim)` sees each one before the plant steps.
+/// The plant does not step after the last row (as in the native runner).
+pub fn run(sim: &mut CoSim, rows: usize, mut record: impl FnMut(&mut CoSim)) {
+    for i in 0..rows {
+        ok(sim.exchange_and_step_controller());
+        record(sim);
+        if i + 1 < rows {
+            ok(sim.step_plant());
         }
     }
 }
@@ -655,10 +381,10 @@ pub fn native_rows(records: &[Record]) -> Vec<Vec<f64>> {
 
 /// Co-simulates `spec` for as many rows as `native` has and returns the rows.
 pub fn cosim_rows(spec: &RunSpec, name: &str, native: &[Record]) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut sim = CoSim::new(spec, name);
+    let mut sim = cosim(spec, name);
     let columns = Columns::csv(&native[0], &sim);
     let mut rows = Vec::with_capacity(native.len());
-    sim.run(native.len(), |s| rows.push(columns.read(s)));
+    run(&mut sim, native.len(), |s| rows.push(columns.read(s)));
     (columns.names, rows)
 }
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One-time setup of what the tests need beyond the Rust toolchain:
 #  - libclang (the `fmi` crate, used only by the FMU import tests, runs bindgen),
-#  - valgrind and a C/C++ compiler (the C-ABI host tests),
+#  - valgrind, a C/C++ compiler and cmake (the C-ABI host and package tests),
 #  - a Python venv with pinned fmpy / fmu-manipulation-toolbox (FMU validation, fmpy co-simulation).
 # Idempotent; the system packages need root (CI runs as root).
 set -euo pipefail
@@ -14,6 +14,7 @@ grep -q 'libclang[-.0-9]*\.so' <<<"$libs" || need+=(libclang-dev)
 command -v valgrind >/dev/null || need+=(valgrind)
 command -v cc >/dev/null || need+=(gcc)
 command -v c++ >/dev/null || need+=(g++)
+command -v cmake >/dev/null || need+=(cmake)
 python3 -c 'import venv, ensurepip' 2>/dev/null || need+=(python3-venv)
 if [ ${#need[@]} -gt 0 ]; then
     if [ "$(id -u)" -ne 0 ]; then

@@ -258,10 +258,8 @@ fn install_script_and_pkg_config() {
 }
 
 /// The CMake package config: `find_package(uam_controller)` and both imported
-/// targets. Needs cmake, which the CI image does not have: run with
-/// `cargo test -p uam-capi --test c_hosts -- --ignored`.
+/// targets (cmake comes from `scripts/setup-test-env.sh`; a missing cmake fails the test).
 #[test]
-#[ignore = "needs cmake (not on the CI image); run with --ignored"]
 fn cmake_package_config() {
     let prefix = work_dir().join("prefix-cmake");
     let _ = std::fs::remove_dir_all(&prefix);

@@ -26,7 +26,7 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 use quick_xml::escape::escape;
-use uam_fmi::variables::VarType;
+use uam_fmi::variables::{UnitDef, VarType};
 use uam_fmi::{Causality, Fmi2Model};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
@@ -71,6 +71,8 @@ pub struct Port {
     pub causality: Causality,
     /// Its type.
     pub ty: PortType,
+    /// Its unit (Real variables with a unit), a name of the model's [`Fmi2Model::units`].
+    pub unit: Option<&'static str>,
 }
 
 /// The ports of model `M`, from its variable table.
@@ -86,6 +88,10 @@ pub fn ports<M: Fmi2Model>() -> Vec<Port> {
                 VarType::Boolean(_) => PortType::Boolean,
                 VarType::String(_) => PortType::String,
             },
+            unit: match &v.ty {
+                VarType::Real(r) => r.unit,
+                _ => None,
+            },
         })
         .collect()
 }
@@ -99,6 +105,8 @@ pub struct SspComponent {
     pub fmu: PathBuf,
     /// The model's ports ([`ports`]).
     pub ports: Vec<Port>,
+    /// The model's unit definitions ([`Fmi2Model::units`]).
+    pub units: &'static [UnitDef],
 }
 
 impl SspComponent {
@@ -108,6 +116,7 @@ impl SspComponent {
             name,
             fmu: fmu.to_path_buf(),
             ports: ports::<M>(),
+            units: M::units(),
         }
     }
 
@@ -148,7 +157,7 @@ pub struct Connection {
 
 /// Every output of one component matched to the input of the same name of another.
 ///
-/// Fails if the types of a matched pair differ or an input is fed by two outputs.
+/// Fails if the types or units of a matched pair differ or an input is fed by two outputs.
 pub fn connections(components: &[SspComponent]) -> Result<Vec<Connection>, String> {
     let mut out: Vec<Connection> = Vec::new();
     for a in components {
@@ -157,10 +166,10 @@ pub fn connections(components: &[SspComponent]) -> Result<Vec<Connection>, Strin
                 let Some(i) = b.port(o.name).filter(|p| p.causality == Causality::Input) else {
                     continue;
                 };
-                if i.ty != o.ty {
+                if i.ty != o.ty || i.unit != o.unit {
                     return Err(format!(
-                        "{}.{} ({:?}) cannot feed {}.{} ({:?})",
-                        a.name, o.name, o.ty, b.name, i.name, i.ty
+                        "{}.{} ({:?}, unit {:?}) cannot feed {}.{} ({:?}, unit {:?})",
+                        a.name, o.name, o.ty, o.unit, b.name, i.name, i.ty, i.unit
                     ));
                 }
                 if let Some(c) = out
@@ -312,6 +321,93 @@ pub fn parameter_values(set: &ParameterSet) -> String {
     x
 }
 
+/// Whether some parameter set sets `component.name`.
+fn set_here_any(sets: &[ParameterSet]) -> impl Fn(&str, &str) -> bool + '_ {
+    move |component, name| {
+        sets.iter()
+            .any(|s| s.values.iter().any(|(c, n, _)| *c == component && *n == name))
+    }
+}
+
+/// Whether port `p` of `c` is a connector of the SSD: inputs, outputs and the parameters a
+/// parameter set sets.
+fn is_connector(c: &SspComponent, p: &Port, set_here: &impl Fn(&str, &str) -> bool) -> bool {
+    let shown = match p.causality {
+        Causality::Input | Causality::Output => true,
+        Causality::Parameter => set_here(c.name, p.name),
+        _ => false,
+    };
+    shown && kind(p.causality).is_some()
+}
+
+/// The unit definitions the connectors use, by name, each from the component table that
+/// declares it. Fails if a connector's unit is not in its component's table or two
+/// components define a unit of the same name differently.
+pub fn used_units(components: &[SspComponent], set_here: &impl Fn(&str, &str) -> bool) -> Result<Vec<UnitDef>, String> {
+    let mut out: Vec<UnitDef> = Vec::new();
+    for c in components {
+        for p in c.ports.iter().filter(|p| is_connector(c, p, set_here)) {
+            let Some(u) = p.unit else { continue };
+            let def = c.units.iter().find(|d| d.name == u).ok_or_else(|| {
+                format!(
+                    "{}.{}: unit {u} is not in the component's unit definitions",
+                    c.name, p.name
+                )
+            })?;
+            match out.iter().find(|d| d.name == u) {
+                Some(d) if d.base != def.base => {
+                    return Err(format!(
+                        "unit {u} is defined differently by {} and another component",
+                        c.name
+                    ))
+                }
+                Some(_) => {}
+                None => out.push(*def),
+            }
+        }
+    }
+    out.sort_by_key(|d| d.name);
+    Ok(out)
+}
+
+/// `<ssd:Units>` (SSP 1.0 `ssc:TUnits`: SI exponents, factor, offset) for `units`.
+fn write_units(x: &mut String, units: &[UnitDef]) {
+    if units.is_empty() {
+        return;
+    }
+    x.push_str("  <ssd:Units>\n");
+    for u in units {
+        let b = &u.base;
+        let mut attrs = String::new();
+        for (name, e) in [
+            ("kg", b.kg),
+            ("m", b.m),
+            ("s", b.s),
+            ("A", b.a),
+            ("K", b.k),
+            ("mol", b.mol),
+            ("cd", b.cd),
+            ("rad", b.rad),
+        ] {
+            if e != 0 {
+                let _ = write!(attrs, " {name}=\"{e}\"");
+            }
+        }
+        if b.factor != 1.0 {
+            let _ = write!(attrs, " factor=\"{:?}\"", b.factor);
+        }
+        if b.offset != 0.0 {
+            let _ = write!(attrs, " offset=\"{:?}\"", b.offset);
+        }
+        let _ = writeln!(
+            x,
+            "    <ssc:Unit name=\"{}\"><ssc:BaseUnit{attrs}/></ssc:Unit>",
+            escape(u.name)
+        );
+    }
+    x.push_str("  </ssd:Units>\n");
+}
+
 fn kind(c: Causality) -> Option<&'static str> {
     match c {
         Causality::Input => Some("input"),
@@ -360,20 +456,13 @@ pub fn system_structure(components: &[SspComponent], sets: &[ParameterSet]) -> R
             escape(c.file_name().as_str())
         );
         x.push_str("        <ssd:Connectors>\n");
-        let set_here = |name: &str| {
-            sets.iter()
-                .any(|s| s.values.iter().any(|(cc, n, _)| *cc == c.name && *n == name))
-        };
-        for p in &c.ports {
-            let shown = match p.causality {
-                Causality::Input | Causality::Output => true,
-                Causality::Parameter => set_here(p.name),
-                _ => false,
-            };
-            if let (true, Some(k)) = (shown, kind(p.causality)) {
+        let set_here = set_here_any(sets);
+        for p in c.ports.iter().filter(|p| is_connector(c, p, &set_here)) {
+            if let Some(k) = kind(p.causality) {
+                let unit = p.unit.map(|u| format!(" unit=\"{}\"", escape(u))).unwrap_or_default();
                 let _ = writeln!(
                     x,
-                    "          <ssd:Connector name=\"{}\" kind=\"{k}\"><ssc:{}/></ssd:Connector>",
+                    "          <ssd:Connector name=\"{}\" kind=\"{k}\"><ssc:{}{unit}/></ssd:Connector>",
                     escape(p.name),
                     p.ty.element()
                 );
@@ -393,6 +482,7 @@ pub fn system_structure(components: &[SspComponent], sets: &[ParameterSet]) -> R
         );
     }
     x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
+    write_units(&mut x, &used_units(components, &set_here_any(sets))?);
     let stop = uam_core::scenario::Scenario::helix().t_end;
     let _ = writeln!(x, "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop:?}\"/>");
     x.push_str("</ssd:SystemStructureDescription>\n");
@@ -624,6 +714,47 @@ mod tests {
         let mut sets = parameter_sets();
         sets[0].values[0].1 = "arm";
         assert!(system_structure(&comps(), &sets).is_err());
+    }
+
+    /// Every Real connector carries its variable's unit, every unit used is defined once in
+    /// `<ssd:Units>` with the table's SI exponents, and connected ports agree on units.
+    #[test]
+    fn connectors_carry_the_tables_units() {
+        let c = comps();
+        let ssd = system_structure(&c, &parameter_sets()).unwrap();
+        for (name, unit) in [("ref.pE", "m"), ("sens.gyro.p", "rad/s"), ("cmd.omega1", "rad/s")] {
+            let n = ssd.matches(&format!("<ssd:Connector name=\"{name}\"")).count();
+            let with_unit = ssd.matches(&format!("name=\"{name}\" kind=")).count();
+            assert!(n >= 2 && n == with_unit, "{name}: {n} connectors");
+            let t = c.iter().flat_map(|k| &k.ports).find(|p| p.name == name).unwrap();
+            assert_eq!(t.unit, Some(unit), "{name}");
+            assert!(
+                ssd.lines()
+                    .filter(|l| l.contains(&format!("<ssd:Connector name=\"{name}\"")))
+                    .all(|l| l.contains(&format!("<ssc:Real unit=\"{unit}\"/>"))),
+                "{name}"
+            );
+        }
+        let units = used_units(&c, &set_here_any(&parameter_sets())).unwrap();
+        for u in &units {
+            assert_eq!(ssd.matches(&format!("<ssc:Unit name=\"{}\">", u.name)).count(), 1);
+        }
+        let m = units.iter().find(|u| u.name == "m").unwrap();
+        assert_eq!((m.base.m, m.base.s, m.base.kg), (1, 0, 0));
+        assert!(
+            ssd.contains("<ssc:Unit name=\"rad/s\"><ssc:BaseUnit s=\"-1\" rad=\"1\"/></ssc:Unit>"),
+            "{ssd}"
+        );
+        // Every unit attribute of a connector is defined.
+        for l in ssd.lines().filter(|l| l.contains("unit=\"")) {
+            let u = l.split("unit=\"").nth(1).unwrap().split('"').next().unwrap();
+            assert!(units.iter().any(|d| d.name == u), "{u} undefined");
+        }
+        // A unit mismatch between connected ports is refused.
+        let mut bad = comps();
+        let i = bad[1].ports.iter().position(|p| p.name == "sens.gyro.p").unwrap();
+        bad[1].ports[i].unit = Some("deg/s");
+        assert!(connections(&bad).unwrap_err().contains("unit"));
     }
 
     #[test]

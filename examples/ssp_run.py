@@ -2,7 +2,7 @@
 """Fly the helix with uam-adaptive through UamSystem.ssp in two independent engines and compare
 the tracking errors with the native `uam run helix --config uam-adaptive`.
 
-    python examples/ssp_run.py SSP_DIR NATIVE_DIR [--engine fmpy|libcosim|container|both]
+    python examples/ssp_run.py SSP_DIR NATIVE_DIR [--engine fmpy|libcosim|libcosim-api|container|both]
 
 SSP_DIR holds UamSystem.ssp and the three FMUs (`cargo run --release -p uam-fmus --example
 write_ssp -- SSP_DIR`); NATIVE_DIR holds the native run's summary.json.
@@ -13,9 +13,13 @@ Engines
     resources/uam-adaptive.ssv and resources/helix.ssv are read and passed as parameter_set=.
   container: `fmpy simulate`-equivalent (fmpy.simulate_fmu) on UamSystem.fmu, the container FMU
     fmucontainer builds from UamSystem.json (--engine container only; not part of "both").
-  libcosimpy (OSP libcosim): the three FMUs loaded as local slaves, every output connected to
-    the input of the same name (from the modelDescriptions), the same parameters as initial
-    values; fixed-step master.
+  libcosim: libcosimpy (OSP libcosim) loads UamSystem.ssp itself (CosimExecution.from_ssp_file:
+    its SSP loader reads the components, the connections and the component-level parameter
+    binding, which carries the same uam-adaptive + helix values as the system-level bindings);
+    fixed-step master.
+  libcosim-api: the same engine driven through its API instead: the three FMUs loaded as local
+    slaves, every output connected to the input of the same name (from the modelDescriptions),
+    the .ssv parameter sets as initial values. Must give exactly what "libcosim" gives.
 
 Expected difference: both exchange values only at communication points, so every link
 (scenario -> controller, plant -> controller, controller -> plant) carries one communication step
@@ -92,16 +96,58 @@ def model_vars(fmu):
     return out
 
 
+COMPONENTS = {"scenario": "UamScenario.fmu", "controller": "UamController.fmu", "plant": "UamPlant.fmu"}
+
+
 def run_libcosim(ssp_dir, ssp):
+    """libcosim's own SSP loader on the unchanged UamSystem.ssp."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=int(round(STEP * 1e9)))
+    idx = {s.name.decode(): s.index for s in ex.slave_infos()}
+    assert sorted(idx) == sorted(COMPONENTS), idx
+    var = {comp: model_vars(os.path.join(ssp_dir, f)) for comp, f in COMPONENTS.items()}
+    return fly_libcosim(ex, idx, var)
+
+
+def fly_libcosim(ex, idx, var):
+    """Step a libcosim execution to T_END and return the tracking errors."""
+    from libcosimpy.CosimObserver import CosimObserver
+
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    ref_vr = [var["scenario"][f"ref.{a}"][0] for a in AXES]
+    truth_vr = [var["plant"][f"truth.{a}"][0] for a in AXES]
+    start_vr = [var["controller"]["adaptation_start"][0]]
+    t, ref, truth = [], {a: [] for a in AXES}, {a: [] for a in AXES}
+    n = int(round(T_END / STEP))
+    for k in range(n):
+        assert ex.step(), f"libcosim step {k} failed"
+        if k == 0:
+            # The parameters reached the FMUs: helix sets adaptation_start = 0 (default 2 s).
+            start = obs.last_real_values(idx["controller"], start_vr)[0]
+            assert start == 0.0, f"controller.adaptation_start = {start}: the helix parameter set was not applied"
+        r = obs.last_real_values(idx["scenario"], ref_vr)
+        p = obs.last_real_values(idx["plant"], truth_vr)
+        t.append((k + 1) * STEP)
+        for i, a in enumerate(AXES):
+            ref[a].append(r[i])
+            truth[a].append(p[i])
+    return errors(t, ref, truth)
+
+
+def run_libcosim_api(ssp_dir, ssp):
+    """libcosim through its API: the FMUs connected by name, the .ssv sets as initial values."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimSlave import CosimLocalSlave
-    from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
     log_output_level(CosimLogLevel.WARNING)
 
     ex = CosimExecution.from_step_size(step_size=int(round(STEP * 1e9)))
-    names = {"scenario": "UamScenario.fmu", "controller": "UamController.fmu", "plant": "UamPlant.fmu"}
+    names = COMPONENTS
     idx, var = {}, {}
     for comp, f in names.items():
         path = os.path.join(ssp_dir, f)
@@ -127,21 +173,7 @@ def run_libcosim(ssp_dir, ssp):
             ex.integer_initial_value(idx[comp], vr, int(value))
         else:
             ex.boolean_initial_value(idx[comp], vr, value == "true")
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(obs)
-    ref_vr = [var["scenario"][f"ref.{a}"][0] for a in AXES]
-    truth_vr = [var["plant"][f"truth.{a}"][0] for a in AXES]
-    t, ref, truth = [], {a: [] for a in AXES}, {a: [] for a in AXES}
-    n = int(round(T_END / STEP))
-    for k in range(n):
-        assert ex.step(), f"libcosim step {k} failed"
-        r = obs.last_real_values(idx["scenario"], ref_vr)
-        p = obs.last_real_values(idx["plant"], truth_vr)
-        t.append((k + 1) * STEP)
-        for i, a in enumerate(AXES):
-            ref[a].append(r[i])
-            truth[a].append(p[i])
-    e = errors(t, ref, truth)
+    e = fly_libcosim(ex, idx, var)
     e["connections"] = n_conn
     return e
 
@@ -163,15 +195,16 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("ssp_dir")
     ap.add_argument("native_dir")
-    ap.add_argument("--engine", default="both", choices=["fmpy", "libcosim", "container", "both"])
+    ap.add_argument("--engine", default="both", choices=["fmpy", "libcosim", "libcosim-api", "container", "both"])
     args = ap.parse_args()
     ssp = os.path.join(args.ssp_dir, "UamSystem.ssp")
     native = json.load(open(os.path.join(args.native_dir, "summary.json")))["runs"][0]
     assert native["lost_control_at_s"] is None, "the native run lost control"
-    engines = ["fmpy", "libcosim"] if args.engine == "both" else [args.engine]
+    engines = ["fmpy", "libcosim", "libcosim-api"] if args.engine == "both" else [args.engine]
     failed = 0
     for eng in engines:
         run = {"fmpy": lambda: run_fmpy(ssp), "libcosim": lambda: run_libcosim(args.ssp_dir, ssp),
+               "libcosim-api": lambda: run_libcosim_api(args.ssp_dir, ssp),
                "container": lambda: run_container(args.ssp_dir)}[eng]
         e = run()
         print(f"{eng}: {json.dumps(e)}")
@@ -188,6 +221,12 @@ def main():
         ]:
             print(f"{'ok  ' if ok else 'FAIL'} {eng}: {what}")
             failed += not ok
+        if eng == "libcosim-api":
+            # Same engine, same connections and values: the SSP loader must give the same run.
+            s = run_libcosim(args.ssp_dir, ssp)
+            same = all(s[k] == e[k] for k in ("pos_err_rms_m", "pos_err_max_m", "finite", "t_end"))
+            print(f"{'ok  ' if same else 'FAIL'} {eng}: identical to libcosim's SSP loader on UamSystem.ssp")
+            failed += not same
     sys.exit(1 if failed else 0)
 
 

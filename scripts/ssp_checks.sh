@@ -5,12 +5,14 @@
 #     (cargo run -p uam-fmus --example write_ssp);
 #  3. UamScenario.fmu: `fmpy validate` and `fmutool -input X.fmu -check` report no problems;
 #  4. SystemStructure.ssd and every resources/*.ssv validate against the SSP 1.0 schemas (fmpy's);
-#  5. examples/ssp_run.py flies the helix with uam-adaptive in fmpy.ssp.simulate_ssp and in
-#     libcosimpy, and compares with `uam run helix --config uam-adaptive` (same verdict, 3-D
-#     position RMS within 10 %, see the script's docstring);
+#  5. examples/ssp_run.py flies the helix with uam-adaptive in fmpy.ssp.simulate_ssp, in
+#     libcosimpy from the .ssp (libcosim's SSP loader) and in libcosimpy through its API (must
+#     equal the SSP loader's run exactly), and compares with `uam run helix --config
+#     uam-adaptive` (same verdict, 3-D position RMS within 10 %, see the script's docstring);
 #  6. the container FMU UamSystem.fmu: `fmucontainer` from the generated UamSystem.json
 #     (explicit links from the tables), `fmpy validate` clean, `fmpy simulate` runs the helix,
-#     and examples/ssp_run.py --engine container passes the same comparison.
+#     and examples/ssp_run.py --engine container passes the same comparison;
+#  7. the Python snippets of docs/cosimulation.md run as written (except the plotting one).
 # Output goes to ${UAM_SSP_CHECKS_OUT:-<target>/ssp-checks}. Ends with "ssp-checks: N passed, M failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -73,7 +75,7 @@ if [ $? -eq 0 ]; then ok "UamSystem.ssp: SSD and SSV schemas ($v)"; else bad "Ua
 
 # 5. The engines against the native run.
 "$target/release/uam" run helix --config uam-adaptive --out "$out/native" >/dev/null || die "uam run failed"
-for engine in fmpy libcosim; do
+for engine in fmpy libcosim libcosim-api; do
     v=$("$py" examples/ssp_run.py "$out/ssp" "$out/native" --engine "$engine" 2>&1)
     rc=$?
     echo "$v" | grep -v '^\[' | sed 's/^/     /'
@@ -99,6 +101,30 @@ if (cd "$out/ssp" && "$venv/bin/fmucontainer" -container UamSystem.json -no-auto
 else
     bad "fmucontainer failed (see $out/fmucontainer.log)"
 fi
+
+# 7. The tutorial's Python snippets (docs/cosimulation.md) run as a newcomer would copy them:
+#    in a fresh directory whose target/ssp holds the packaged files (the plotting snippet needs
+#    matplotlib, which the pinned venv does not carry: skipped).
+tut="$out/tutorial"
+mkdir -p "$tut/target"
+ln -sfn "$out/ssp" "$tut/target/ssp"
+n_snip=$("$py" - docs/cosimulation.md "$tut" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+blocks = [b for b in re.findall(r"```python\n(.*?)```", text, re.S) if "matplotlib" not in b]
+for i, b in enumerate(blocks):
+    open(f"{sys.argv[2]}/snippet{i}.py", "w").write(b)
+print(len(blocks))
+PY
+)
+for ((i = 0; i < n_snip; i++)); do
+    if v=$(cd "$tut" && "$py" "snippet$i.py" 2>&1); then
+        ok "docs/cosimulation.md: Python snippet $((i + 1)) of $n_snip runs ($(grep -v '^\[' <<<"$v" | tail -n 1 | cut -c1-90))"
+    else
+        bad "docs/cosimulation.md: Python snippet $((i + 1)) of $n_snip: $(tail -n 5 <<<"$v")"
+    fi
+done
+[ "${n_snip:-0}" -ge 3 ] || bad "docs/cosimulation.md: expected at least 3 runnable Python snippets, found ${n_snip:-0}"
 
 echo "ssp-checks: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -321,6 +321,57 @@ pub fn parameter_values(set: &ParameterSet) -> String {
     x
 }
 
+/// Name of the inline component-level parameter set of the default bindings.
+pub const DEFAULT_SET_NAME: &str = "uam-adaptive+helix";
+
+/// The values the [`DEFAULT_BINDINGS`] give `component`'s parameters, later sets
+/// overriding earlier ones, as `(parameter, value)`.
+pub fn default_values(component: &str, sets: &[ParameterSet]) -> Vec<(&'static str, Value)> {
+    let mut out: Vec<(&'static str, Value)> = Vec::new();
+    for b in DEFAULT_BINDINGS {
+        for s in sets.iter().filter(|s| s.name == b) {
+            for &(_, name, v) in s.values.iter().filter(|(c, _, _)| *c == component) {
+                match out.iter_mut().find(|(n, _)| *n == name) {
+                    Some(e) => e.1 = v,
+                    None => out.push((name, v)),
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The default bindings once more as one inline `ssd:ParameterBinding` of the component
+/// (names without the component prefix): engines that read only component-level bindings
+/// and apply a component's first set — OSP libcosim's SSP loader — get the same values as
+/// the system-level bindings give.
+fn write_component_binding(x: &mut String, component: &str, sets: &[ParameterSet]) {
+    let values = default_values(component, sets);
+    if values.is_empty() {
+        return;
+    }
+    x.push_str(
+        "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n",
+    );
+    let _ = writeln!(
+        x,
+        "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n                <ssv:Parameters>",
+        escape(DEFAULT_SET_NAME)
+    );
+    for (name, v) in values {
+        let _ = writeln!(
+            x,
+            "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
+            escape(name),
+            value_xml(v)
+        );
+    }
+    x.push_str(
+        "                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          \
+         </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n",
+    );
+}
+
 /// Whether some parameter set sets `component.name`.
 fn set_here_any(sets: &[ParameterSet]) -> impl Fn(&str, &str) -> bool + '_ {
     move |component, name| {
@@ -428,7 +479,8 @@ pub fn system_structure(components: &[SspComponent], sets: &[ParameterSet]) -> R
     let _ = writeln!(
         x,
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
-         xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"{SYSTEM_NAME}\" \
+         xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
+         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{SYSTEM_NAME}\" \
          generationTool=\"uam-fmus {}\">",
         env!("CARGO_PKG_VERSION")
     );
@@ -468,7 +520,9 @@ pub fn system_structure(components: &[SspComponent], sets: &[ParameterSet]) -> R
                 );
             }
         }
-        x.push_str("        </ssd:Connectors>\n      </ssd:Component>\n");
+        x.push_str("        </ssd:Connectors>\n");
+        write_component_binding(&mut x, c.name, sets);
+        x.push_str("      </ssd:Component>\n");
     }
     x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
     for c in &connections {
@@ -755,6 +809,46 @@ mod tests {
         let i = bad[1].ports.iter().position(|p| p.name == "sens.gyro.p").unwrap();
         bad[1].ports[i].unit = Some("deg/s");
         assert!(connections(&bad).unwrap_err().contains("unit"));
+    }
+
+    /// Each component's inline binding holds exactly the default sets' values for it, names
+    /// without the prefix (what libcosim's SSP loader applies).
+    #[test]
+    fn component_bindings_repeat_the_default_sets() {
+        let sets = parameter_sets();
+        let ssd = system_structure(&comps(), &sets).unwrap();
+        assert_eq!(ssd.matches(&format!("name=\"{DEFAULT_SET_NAME}\"")).count(), 3);
+        let plant = default_values("plant", &sets);
+        assert_eq!(
+            plant,
+            vec![
+                ("arm_attached", Value::Boolean(true)),
+                ("payload_mass", Value::Real(1.0))
+            ]
+        );
+        let ctrl = default_values("controller", &sets);
+        assert_eq!(
+            ctrl,
+            vec![
+                ("adaptive", Value::Boolean(true)),
+                ("adaptation_start", Value::Real(0.0))
+            ]
+        );
+        let sc = default_values("scenario", &sets);
+        assert!(sc.contains(&("scenario", Value::Integer(crate::scenario::kind::HELIX))));
+        for (c, values) in [("plant", plant), ("controller", ctrl), ("scenario", sc)] {
+            let start = ssd.find(&format!("<ssd:Component name=\"{c}\"")).unwrap();
+            let end = start + ssd[start..].find("</ssd:Component>").unwrap();
+            let block = &ssd[start..end];
+            for (n, v) in values {
+                let line = format!("<ssv:Parameter name=\"{n}\">{}</ssv:Parameter>", value_xml(v));
+                assert!(block.contains(&line), "{c}: {line}");
+            }
+            assert!(
+                !block.contains(&format!("<ssv:Parameter name=\"{c}.")),
+                "{c}: prefixed name"
+            );
+        }
     }
 
     #[test]

@@ -169,26 +169,18 @@ pub fn documentation_html<M: Fmi2Model>() -> String {
         h.push_str("<h2>Units</h2>\n<table>\n<tr><th>Unit</th><th>SI base</th></tr>\n");
         for u in M::units() {
             let b = &u.base;
-            let mut base: Vec<String> = [
-                ("kg", b.kg),
-                ("m", b.m),
-                ("s", b.s),
-                ("A", b.a),
-                ("K", b.k),
-                ("mol", b.mol),
-                ("cd", b.cd),
-                ("rad", b.rad),
-            ]
-            .iter()
-            .filter(|(_, x)| *x != 0)
-            .map(|(n, x)| {
-                if *x == 1 {
-                    (*n).to_owned()
-                } else {
-                    format!("{n}<sup>{x}</sup>")
-                }
-            })
-            .collect();
+            let mut base: Vec<String> = b
+                .exponents()
+                .iter()
+                .filter(|(_, x)| *x != 0)
+                .map(|(n, x)| {
+                    if *x == 1 {
+                        (*n).to_owned()
+                    } else {
+                        format!("{n}<sup>{x}</sup>")
+                    }
+                })
+                .collect();
             if b.factor != 1.0 {
                 base.insert(0, real(b.factor));
             }

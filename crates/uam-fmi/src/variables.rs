@@ -648,6 +648,21 @@ pub struct BaseUnit {
 }
 
 impl BaseUnit {
+    /// `(attribute name, exponent)` of the eight SI exponents, in the order of the FMI and SSP
+    /// schemas (`kg m s A K mol cd rad`).
+    pub const fn exponents(&self) -> [(&'static str, i32); 8] {
+        [
+            ("kg", self.kg),
+            ("m", self.m),
+            ("s", self.s),
+            ("A", self.a),
+            ("K", self.k),
+            ("mol", self.mol),
+            ("cd", self.cd),
+            ("rad", self.rad),
+        ]
+    }
+
     /// All exponents zero, factor 1, offset 0; start struct updates from here:
     /// `BaseUnit { m: 1, s: -1, ..BaseUnit::DIMENSIONLESS }`.
     pub const DIMENSIONLESS: BaseUnit = BaseUnit {

@@ -105,16 +105,7 @@ pub fn write_model_description<M: Fmi2Model>(out: impl io::Write) -> io::Result<
             start(&mut w, unit)?;
             let mut base = BytesStart::new("BaseUnit");
             let b = &u.base;
-            for (name, exponent) in [
-                ("kg", b.kg),
-                ("m", b.m),
-                ("s", b.s),
-                ("A", b.a),
-                ("K", b.k),
-                ("mol", b.mol),
-                ("cd", b.cd),
-                ("rad", b.rad),
-            ] {
+            for (name, exponent) in b.exponents() {
                 if exponent != 0 {
                     base.push_attribute((name, exponent.to_string().as_str()));
                 }

@@ -430,16 +430,7 @@ fn write_units(x: &mut String, units: &[UnitDef]) {
     for u in units {
         let b = &u.base;
         let mut attrs = String::new();
-        for (name, e) in [
-            ("kg", b.kg),
-            ("m", b.m),
-            ("s", b.s),
-            ("A", b.a),
-            ("K", b.k),
-            ("mol", b.mol),
-            ("cd", b.cd),
-            ("rad", b.rad),
-        ] {
+        for (name, e) in b.exponents() {
             if e != 0 {
                 let _ = write!(attrs, " {name}=\"{e}\"");
             }

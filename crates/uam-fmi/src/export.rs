@@ -7,7 +7,7 @@
 ///
 /// Expand it once, at the root of a `cdylib` crate:
 ///
-/// ```ignore
+/// ```text
 /// uam_fmi::export_fmi2!(my_crate::MyModel);
 /// ```
 ///

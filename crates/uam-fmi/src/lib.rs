@@ -21,7 +21,7 @@
 //!
 //! ## Writing an FMU
 //!
-//! ```ignore
+//! ```text
 //! // crates/my-fmu/src/lib.rs, with crate-type = ["cdylib", "rlib"]
 //! impl uam_fmi::Fmi2Model for MyModel { /* constants, variables(), do_step(), ... */ }
 //! uam_fmi::export_fmi2!(MyModel);

@@ -12,7 +12,7 @@
 #  6. the container FMU UamSystem.fmu: `fmucontainer` from the generated UamSystem.json
 #     (explicit links from the tables), `fmpy validate` clean, `fmpy simulate` runs the helix,
 #     and examples/ssp_run.py --engine container passes the same comparison;
-#  7. the Python snippets of docs/cosimulation.md run as written (except the plotting one).
+#  7. the Python snippets of docs/cosimulation.md run as written and the plot is drawn.
 # Output goes to ${UAM_SSP_CHECKS_OUT:-<target>/ssp-checks}. Ends with "ssp-checks: N passed, M failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,7 @@ bad() { failed=$((failed + 1)); echo "FAIL $*"; }
 die() { echo "ssp-checks: $*" >&2; echo "ssp-checks: $passed passed, $((failed + 1)) failed"; exit 1; }
 
 # 1. The venv.
-if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, libcosimpy' 2>/dev/null; then
+if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, libcosimpy, matplotlib' 2>/dev/null; then
     echo "creating/updating the venv $venv"
     [ -x "$venv/bin/python" ] || python3 -m venv "$venv" || die "python3 -m venv failed (apt install python3-venv)"
     "$venv/bin/pip" install -q --disable-pip-version-check -r examples/requirements.txt -r examples/requirements-ssp.txt \
@@ -103,15 +103,21 @@ else
 fi
 
 # 7. The tutorial's Python snippets (docs/cosimulation.md) run as a newcomer would copy them:
-#    in a fresh directory whose target/ssp holds the packaged files (the plotting snippet needs
-#    matplotlib, which the pinned venv does not carry: skipped).
+#    in a fresh directory whose target/ssp holds the packaged files; the plotting snippet is
+#    appended to the one before it (the tutorial says "appended to compose.py") and must write
+#    its figure.
 tut="$out/tutorial"
 mkdir -p "$tut/target"
 ln -sfn "$out/ssp" "$tut/target/ssp"
 n_snip=$("$py" - docs/cosimulation.md "$tut" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
-blocks = [b for b in re.findall(r"```python\n(.*?)```", text, re.S) if "matplotlib" not in b]
+blocks = []
+for b in re.findall(r"```python\n(.*?)```", text, re.S):
+    if "matplotlib" in b and blocks:
+        blocks[-1] += b
+    else:
+        blocks.append(b)
 for i, b in enumerate(blocks):
     open(f"{sys.argv[2]}/snippet{i}.py", "w").write(b)
 print(len(blocks))
@@ -125,6 +131,11 @@ for ((i = 0; i < n_snip; i++)); do
     fi
 done
 [ "${n_snip:-0}" -ge 3 ] || bad "docs/cosimulation.md: expected at least 3 runnable Python snippets, found ${n_snip:-0}"
+figs=$(grep -o 'savefig("[^"]*"' docs/cosimulation.md | sed 's/savefig("//; s/"$//')
+[ -n "$figs" ] || bad "docs/cosimulation.md: no savefig(...) in the tutorial"
+for fig in $figs; do
+    if [ -s "$tut/$fig" ]; then ok "docs/cosimulation.md: the plot snippet wrote $fig"; else bad "docs/cosimulation.md: no $fig"; fi
+done
 
 echo "ssp-checks: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -13,10 +13,9 @@ scripts/setup-test-env.sh
 # The controller core builds without std (no_std + libm).
 cargo build --release -p uam-core --no-default-features
 # Every Rust test: plant physics, controller, closed loop and acceptance, FMI
-# harness, FMU co-simulation through the `fmi` crate, C API with C/C++ hosts.
+# harness, FMU co-simulation through the `fmi` crate (including `uam run --via fmu`
+# == native, bit for bit), C API with C/C++ hosts.
 cargo test --workspace --release
-# `uam run/paper --via fmu` (feature fmu-import): through the FMUs == native, bit for bit.
-cargo test --release -p uam --features fmu-import --test via_fmu
 # Outside Rust: fmpy/fmutool validation, exported symbols, zip layout, the fmpy
 # co-simulation against the native run.
 scripts/fmu_checks.sh

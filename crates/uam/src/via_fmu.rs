@@ -11,7 +11,7 @@
 //! outputs → plant inputs, scenario arm/payload → plant, record a row, plant `doStep` (not
 //! after the last row). Every [`Record`] is read back from the FMUs' outputs, so the CSV, the
 //! summary and the plots of `--via fmu` are the FMUs' own (bit-identical with the native run,
-//! as `crates/uam/tests/via_fmu.rs` and `crates/uam-cosim` test).
+//! `crates/uam-cosim/tests/via_fmu.rs` checks).
 
 use crate::metrics::{LossMonitor, LossReason};
 use crate::runner::{check_loss, summarise, Record, RunResult, RunSpec, TruthRow};

@@ -1,6 +1,6 @@
-//! `--via fmu` (feature `fmu-import`): the scenarios run through UamController.fmu and
-//! UamPlant.fmu give exactly the native CSV rows and summary.
-#![cfg(feature = "fmu-import")]
+//! `uam run/paper --via fmu` (`uam::via_fmu`, feature `fmu-import`, which this crate's
+//! dev-dependency turns on): the scenarios run through UamController.fmu and UamPlant.fmu
+//! give exactly the native CSV rows and summary.
 
 use uam::metrics::Summary;
 use uam::runner::{run, Config, RunSpec};

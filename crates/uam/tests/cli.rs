@@ -1,5 +1,5 @@
 //! The `uam` command line: output files, the `summary.json` contract, CSV
-//! columns, clean errors on bad input.
+//! columns, clean errors on bad input, and the README tables that come from commands.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -143,4 +143,43 @@ fn readme_port_tables_are_generated_from_the_fmu_tables() {
         readme[a..b] == generated,
         "README port tables are stale: run UAM_BLESS=1 cargo test -p uam --test cli readme"
     );
+}
+
+/// Every results table in the README is what the main command prints: `uam paper` runs the
+/// paper's comparison and the supplementary runs, and each Markdown table of its output must
+/// appear verbatim in the README (a changed number anywhere fails this test).
+#[test]
+fn readme_results_tables_are_what_uam_paper_prints() {
+    let out = tmp("paper");
+    let o = uam().arg("paper").arg("--out").arg(&out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let printed = String::from_utf8(o.stdout).unwrap();
+    let mut tables: Vec<String> = Vec::new();
+    let mut in_table = false;
+    for line in printed.lines() {
+        if line.starts_with('|') {
+            if !in_table {
+                tables.push(String::new());
+            }
+            let t = tables.last_mut().unwrap();
+            t.push_str(line);
+            t.push('\n');
+        }
+        in_table = line.starts_with('|');
+    }
+    assert_eq!(
+        tables.len(),
+        2,
+        "expected the comparison and the supplementary table:\n{printed}"
+    );
+    assert!(tables[0].lines().count() == 2 + 6, "six runs of the paper's comparison");
+    let readme =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap();
+    for t in &tables {
+        assert!(
+            readme.contains(t.as_str()),
+            "README results are stale; `uam paper` prints:\n{t}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&out);
 }

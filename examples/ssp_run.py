@@ -14,9 +14,9 @@ Engines
   container: `fmpy simulate`-equivalent (fmpy.simulate_fmu) on UamSystem.fmu, the container FMU
     fmucontainer builds from UamSystem.json (--engine container only; not part of "both").
   libcosim: libcosimpy (OSP libcosim) loads UamSystem.ssp itself (CosimExecution.from_ssp_file:
-    its SSP loader reads the components, the connections and the component-level parameter
-    binding, which carries the same uam-adaptive + helix values as the system-level bindings);
-    fixed-step master.
+    its SSP loader reads the components, the connections, the component-level parameter
+    binding, which carries the same uam-adaptive + helix values as the system-level bindings,
+    and the 0.002 s step from the DefaultExperiment's OSP annotation); fixed-step master.
   libcosim-api: the same engine driven through its API instead: the three FMUs loaded as local
     slaves, every output connected to the input of the same name (from the modelDescriptions),
     the .ssv parameter sets as initial values. Must give exactly what "libcosim" gives.
@@ -105,7 +105,8 @@ def run_libcosim(ssp_dir, ssp):
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
     log_output_level(CosimLogLevel.WARNING)
-    ex = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=int(round(STEP * 1e9)))
+    # No step size given: libcosim takes it from the SSD's OSP annotation (0.002 s).
+    ex = CosimExecution.from_ssp_file(ssp_path=ssp)
     idx = {s.name.decode(): s.index for s in ex.slave_infos()}
     assert sorted(idx) == sorted(COMPONENTS), idx
     var = {comp: model_vars(os.path.join(ssp_dir, f)) for comp, f in COMPONENTS.items()}
@@ -135,6 +136,8 @@ def fly_libcosim(ex, idx, var):
         for i, a in enumerate(AXES):
             ref[a].append(r[i])
             truth[a].append(p[i])
+    now = ex.status().current_time * 1e-9
+    assert abs(now - T_END) < 1e-9, f"libcosim ended at {now} s after {n} steps: not a {STEP} s step"
     return errors(t, ref, truth)
 
 

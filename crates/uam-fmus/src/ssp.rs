@@ -471,7 +471,8 @@ pub fn system_structure(components: &[SspComponent], sets: &[ParameterSet]) -> R
         x,
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
          xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
-         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{SYSTEM_NAME}\" \
+         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
+         xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" version=\"1.0\" name=\"{SYSTEM_NAME}\" \
          generationTool=\"uam-fmus {}\">",
         env!("CARGO_PKG_VERSION")
     );
@@ -529,7 +530,19 @@ pub fn system_structure(components: &[SspComponent], sets: &[ParameterSet]) -> R
     x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
     write_units(&mut x, &used_units(components, &set_here_any(sets))?);
     let stop = uam_core::scenario::Scenario::helix().t_end;
-    let _ = writeln!(x, "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop:?}\"/>");
+    // The communication step is the controller's sample period; OSP libcosim reads it from
+    // its own annotation (an engine that does not know the annotation ignores it). The `osp`
+    // prefix is declared on the root: libcosim takes every attribute of `osp:Algorithm`
+    // (an `xmlns` too) for an algorithm element.
+    let step = uam_core::controller::DEFAULT_SAMPLE_PERIOD;
+    let _ = writeln!(
+        x,
+        "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop:?}\">\n    <ssd:Annotations>\n      \
+         <ssc:Annotation type=\"com.opensimulationplatform\">\n        \
+         <osp:Algorithm>\n          \
+         <osp:FixedStepAlgorithm baseStepSize=\"{step:?}\"/>\n        </osp:Algorithm>\n      </ssc:Annotation>\n    \
+         </ssd:Annotations>\n  </ssd:DefaultExperiment>"
+    );
     x.push_str("</ssd:SystemStructureDescription>\n");
     Ok(x)
 }
@@ -840,6 +853,22 @@ mod tests {
                 "{c}: prefixed name"
             );
         }
+    }
+
+    /// The default experiment: the helix's duration, and libcosim's fixed step = the
+    /// controller's sample period (the `osp` prefix declared on the root element).
+    #[test]
+    fn default_experiment_carries_the_sample_period() {
+        let ssd = system_structure(&comps(), &parameter_sets()).unwrap();
+        assert!(ssd.contains("<ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"35.0\">"));
+        let step = uam_core::controller::DEFAULT_SAMPLE_PERIOD;
+        assert!(ssd.contains(&format!("<osp:FixedStepAlgorithm baseStepSize=\"{step:?}\"/>")));
+        let root = ssd
+            .lines()
+            .find(|l| l.starts_with("<ssd:SystemStructureDescription"))
+            .unwrap();
+        assert!(root.contains("xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\""));
+        assert!(ssd.contains("<osp:Algorithm>"));
     }
 
     #[test]

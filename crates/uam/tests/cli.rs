@@ -183,3 +183,33 @@ fn readme_results_tables_are_what_uam_paper_prints() {
     }
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// The loop-gain numbers the README quotes in "Why fixed INDI fails here" are the ones
+/// `uam effectiveness` prints (whitespace-normalised, so line wrapping does not matter).
+#[test]
+fn readme_loop_gain_numbers_are_what_uam_effectiveness_prints() {
+    let o = uam().arg("effectiveness").output().unwrap();
+    assert!(o.status.success());
+    let printed = String::from_utf8(o.stdout).unwrap();
+    let squash = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let readme = squash(
+        &std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap(),
+    );
+    let after = |key: &str| -> String {
+        let line = printed
+            .lines()
+            .find(|l| l.contains(key))
+            .unwrap_or_else(|| panic!("no `{key}` in:\n{printed}"));
+        line[line.find(key).unwrap() + key.len()..].trim().to_owned()
+    };
+    let pose1 = after("Pose 1 (retracted), 1 kg: λ =");
+    let pose2 = after("Pose 2 (extended), 1 kg: λ =");
+    let min_re = after("min real part").split(',').next().unwrap().trim().to_owned();
+    let max_abs = after("max |λ|").split(' ').next().unwrap().trim().to_owned();
+    for claim in [
+        format!("λ = {pose1}, at Pose 2 {pose2};"),
+        format!("every real part stays ≥ {min_re} and every |λ| ≤ {max_abs}"),
+    ] {
+        assert!(readme.contains(&claim), "README does not say `{claim}`");
+    }
+}

@@ -163,6 +163,8 @@ fn real_main(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Command::Paper { seed, via, out } => {
+            // Wall time of the whole job, for the user only (never part of the results files).
+            let started = std::time::Instant::now();
             std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
             let results = match via {
                 Via::Native => run_parallel(&uam::paper::main_specs(seed))?,
@@ -194,10 +196,12 @@ fn real_main(cli: Cli) -> Result<(), String> {
             print!("{}", uam::paper::supplementary_table(&specs, &sup_summary));
             let (c, p) = write_fmus(&out)?;
             println!(
-                "\nWritten to {} (with {} and {})",
+                "\nWritten to {} (with {} and {}); {} runs in {:.1} s wall time",
                 out.display(),
                 c.display(),
-                p.display()
+                p.display(),
+                results.len() + specs.len(),
+                started.elapsed().as_secs_f64()
             );
             Ok(())
         }

@@ -182,8 +182,14 @@ impl Slave {
         })
     }
 
-    /// The value references of `names`.
-    pub fn vrs<const N: usize>(&self, names: [&str; N]) -> Result<[u32; N], MasterError> {
+    /// The value references of `names` (exactly `N` of them).
+    pub fn vrs<const N: usize>(&self, names: &[&str]) -> Result<[u32; N], MasterError> {
+        if names.len() != N {
+            return Err(MasterError::Setup(format!(
+                "{} names for {N} value references",
+                names.len()
+            )));
+        }
         let mut out = [0; N];
         for (o, n) in out.iter_mut().zip(names) {
             *o = self.var(n)?.vr;
@@ -320,24 +326,6 @@ pub struct CoSim {
     rec: RecordVrs,
 }
 
-fn flat<const N: usize, const M: usize>(names: [[&'static str; N]; M]) -> Vec<&'static str> {
-    names.concat()
-}
-
-fn vrs_of<const N: usize>(s: &Slave, names: &[&str]) -> Result<[u32; N], MasterError> {
-    let mut out = [0; N];
-    if names.len() != N {
-        return Err(MasterError::Setup(format!(
-            "{} names for {N} value references",
-            names.len()
-        )));
-    }
-    for (o, n) in out.iter_mut().zip(names) {
-        *o = s.var(n)?.vr;
-    }
-    Ok(out)
-}
-
 impl CoSim {
     /// Both FMUs instantiated (instance names `<name>.controller`, `<name>.plant`) and
     /// connected by name, not parameterised or initialised.
@@ -372,7 +360,7 @@ impl CoSim {
                 )));
             }
         }
-        let reference = ctrl.vrs([
+        let reference = ctrl.vrs(&[
             p::REF_P[0],
             p::REF_P[1],
             p::REF_P[2],
@@ -385,29 +373,29 @@ impl CoSim {
             p::REF_A[1],
             p::REF_A[2],
         ])?;
-        let arm = plant.vrs(p::ARM_Q_CMD)?;
-        let [payload_attached, payload_mass] = plant.vrs([p::PAYLOAD_ATTACHED, p::PAYLOAD_MASS])?;
+        let arm = plant.vrs(&p::ARM_Q_CMD)?;
+        let [payload_attached, payload_mass] = plant.vrs(&[p::PAYLOAD_ATTACHED, p::PAYLOAD_MASS])?;
         let rec = RecordVrs {
-            gyro: plant.vrs(p::SENS_GYRO)?,
-            accel: plant.vrs(p::SENS_ACCEL)?,
-            actuators: plant.vrs(p::SENS_ACT)?,
-            position: plant.vrs(p::SENS_P)?,
-            velocity: plant.vrs(p::SENS_V)?,
-            euler: plant.vrs(p::SENS_EULER)?,
-            t_position: plant.vrs(p::TRUTH_P)?,
-            t_euler: plant.vrs(p::TRUTH_EULER)?,
-            t_omega: plant.vrs(p::TRUTH_OMEGA)?,
-            t_acc: plant.vrs(p::TRUTH_ACC)?,
-            t_q: plant.vrs(p::TRUTH_Q)?,
-            t_r_off: plant.vrs(p::TRUTH_R_OFF)?,
-            t_mass: plant.vrs([p::TRUTH_MASS])?,
-            t_g_inv: vrs_of(&plant, &flat(p::G_TRUE_INV))?,
-            cmd: ctrl.vrs(p::CMD_ACT)?,
-            acc_cmd: ctrl.vrs(p::CTRL_ACC_CMD)?,
-            acc: ctrl.vrs(p::CTRL_ACC)?,
-            phi_cmd: ctrl.vrs([p::CTRL_PHI_CMD])?,
-            k_hat: ctrl.vrs(p::K_HAT)?,
-            g_hat_inv: vrs_of(&ctrl, &flat(p::G_HAT_INV))?,
+            gyro: plant.vrs(&p::SENS_GYRO)?,
+            accel: plant.vrs(&p::SENS_ACCEL)?,
+            actuators: plant.vrs(&p::SENS_ACT)?,
+            position: plant.vrs(&p::SENS_P)?,
+            velocity: plant.vrs(&p::SENS_V)?,
+            euler: plant.vrs(&p::SENS_EULER)?,
+            t_position: plant.vrs(&p::TRUTH_P)?,
+            t_euler: plant.vrs(&p::TRUTH_EULER)?,
+            t_omega: plant.vrs(&p::TRUTH_OMEGA)?,
+            t_acc: plant.vrs(&p::TRUTH_ACC)?,
+            t_q: plant.vrs(&p::TRUTH_Q)?,
+            t_r_off: plant.vrs(&p::TRUTH_R_OFF)?,
+            t_mass: plant.vrs(&[p::TRUTH_MASS])?,
+            t_g_inv: plant.vrs(&p::G_TRUE_INV.concat())?,
+            cmd: ctrl.vrs(&p::CMD_ACT)?,
+            acc_cmd: ctrl.vrs(&p::CTRL_ACC_CMD)?,
+            acc: ctrl.vrs(&p::CTRL_ACC)?,
+            phi_cmd: ctrl.vrs(&[p::CTRL_PHI_CMD])?,
+            k_hat: ctrl.vrs(&p::K_HAT)?,
+            g_hat_inv: ctrl.vrs(&p::G_HAT_INV.concat())?,
             health: ctrl.var(p::CTRL_HEALTH)?.vr,
         };
         let buf = vec![0.0; p2c.0.len().max(c2p.0.len())];
@@ -552,6 +540,8 @@ impl CoSim {
         let s = self.scenario.sample(t);
         let v = &self.rec;
         let (pl, c) = (&mut self.plant, &mut self.ctrl);
+        // The joint angles are both the plant's joint measurement and its truth.
+        let q = pl.get_reals(&v.t_q)?;
         let sensors = SensorReadings {
             gyro: pl.get_reals(&v.gyro)?,
             accel: pl.get_reals(&v.accel)?,
@@ -559,14 +549,14 @@ impl CoSim {
             position: pl.get_reals(&v.position)?,
             velocity: pl.get_reals(&v.velocity)?,
             euler: pl.get_reals(&v.euler)?,
-            q: pl.get_reals(&v.t_q)?,
+            q,
         };
         let truth = TruthRow {
             position: pl.get_reals(&v.t_position)?,
             euler: pl.get_reals(&v.t_euler)?,
             omega: pl.get_reals(&v.t_omega)?,
             acc: pl.get_reals(&v.t_acc)?,
-            q: pl.get_reals(&v.t_q)?,
+            q,
             r_off: pl.get_reals(&v.t_r_off)?,
             mass: pl.get_reals(&v.t_mass)?[0],
             g_inv: Matrix5::from_row_slice(&pl.get_reals(&v.t_g_inv)?),

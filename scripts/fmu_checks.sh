@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # FMU checks outside Rust (issue 4):
-#  1. a venv at ${UAM_VENV:-.venv} with examples/requirements.txt (pinned fmpy, fmu-manipulation-toolbox);
+#  1. a venv at ${UAM_VENV:-.venv} with examples/requirements*.txt (scripts/lib.sh: ensure_venv);
 #  2. UamController.fmu and UamPlant.fmu packaged from the release cdylibs;
 #  3. `fmpy validate` and `fmutool -input X.fmu -check` report no problems;
 #  4. `nm -D` shows all 34 FMI 2.0 Co-Simulation functions;
@@ -18,18 +18,11 @@ cd "$(dirname "$0")/.."
 venv="${UAM_VENV:-.venv}"
 target="${CARGO_TARGET_DIR:-target}"
 out="${UAM_FMU_CHECKS_OUT:-$target/fmu-checks}"
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok   $*"; }
-bad() { failed=$((failed + 1)); echo "FAIL $*"; }
-die() { echo "fmu-checks: $*" >&2; echo "fmu-checks: $passed passed, $((failed + 1)) failed"; exit 1; }
+checks_name=fmu-checks
+source scripts/lib.sh
 
 # 1. The venv.
-if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy, fmu_manipulation_toolbox' 2>/dev/null; then
-    echo "creating the venv $venv"
-    python3 -m venv "$venv" || die "python3 -m venv failed (apt install python3-venv)"
-    "$venv/bin/pip" install -q --disable-pip-version-check -r examples/requirements.txt || die "pip install failed"
-fi
+ensure_venv "$venv" || die "creating the venv $venv failed (python3 -m venv needs python3-venv)"
 py="$venv/bin/python"
 
 # 2. Build and package.
@@ -52,17 +45,7 @@ for fmu in "${fmus[@]}"; do
     name=$(basename "$fmu" .fmu)
 
     # 3. Validators.
-    v=$("$venv/bin/fmpy" validate "$fmu" 2>&1)
-    if [ $? -eq 0 ] && [ "$v" = "No problems found." ]; then ok "$name: fmpy validate"; else bad "$name: fmpy validate: $v"; fi
-    v=$("$venv/bin/fmutool" -input "$fmu" -check 2>&1)
-    rc=$?
-    # Every line is INFO, and both the conformity and the semantic check passed.
-    if [ $rc -eq 0 ] && ! grep -qv '^INFO' <<<"$v" && grep -q 'compliant with FMI-2.0' <<<"$v" \
-        && grep -q 'No semantic error' <<<"$v"; then
-        ok "$name: fmutool -check"
-    else
-        bad "$name: fmutool -check (rc $rc): $v"
-    fi
+    validate_fmu "$name" "$fmu"
 
     # 4./5. Zip layout and exported symbols.
     unpacked="$out/unpacked/$name"

@@ -26,8 +26,5 @@ if [ ${#need[@]} -gt 0 ]; then
     apt-get install -y -qq "${need[@]}" >/dev/null
 fi
 
-venv="${UAM_VENV:-.venv}"
-if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, libcosimpy, matplotlib' 2>/dev/null; then
-    [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-    "$venv/bin/pip" install -q --disable-pip-version-check -r examples/requirements.txt -r examples/requirements-ssp.txt
-fi
+source scripts/lib.sh
+ensure_venv "${UAM_VENV:-.venv}"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SSP checks (issue 6):
-#  1. a venv at ${UAM_VENV:-.venv} with examples/requirements.txt + examples/requirements-ssp.txt;
+#  1. a venv at ${UAM_VENV:-.venv} with examples/requirements*.txt (scripts/lib.sh: ensure_venv);
 #  2. the three FMUs and UamSystem.ssp packaged from the release cdylibs
 #     (cargo run -p uam-fmus --example write_ssp);
 #  3. UamScenario.fmu: `fmpy validate` and `fmutool -input X.fmu -check` report no problems;
@@ -21,19 +21,11 @@ cd "$(dirname "$0")/.."
 venv="$(realpath -m "${UAM_VENV:-.venv}")"
 target="$(realpath -m "${CARGO_TARGET_DIR:-target}")"
 out="$(realpath -m "${UAM_SSP_CHECKS_OUT:-$target/ssp-checks}")"
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok   $*"; }
-bad() { failed=$((failed + 1)); echo "FAIL $*"; }
-die() { echo "ssp-checks: $*" >&2; echo "ssp-checks: $passed passed, $((failed + 1)) failed"; exit 1; }
+checks_name=ssp-checks
+source scripts/lib.sh
 
 # 1. The venv.
-if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, libcosimpy, matplotlib' 2>/dev/null; then
-    echo "creating/updating the venv $venv"
-    [ -x "$venv/bin/python" ] || python3 -m venv "$venv" || die "python3 -m venv failed (apt install python3-venv)"
-    "$venv/bin/pip" install -q --disable-pip-version-check -r examples/requirements.txt -r examples/requirements-ssp.txt \
-        || die "pip install failed"
-fi
+ensure_venv "$venv" || die "creating the venv $venv failed (python3 -m venv needs python3-venv)"
 py="$venv/bin/python"
 
 # 2. Build and package.
@@ -45,17 +37,7 @@ ssp="$out/ssp/UamSystem.ssp"
 [ -f "$ssp" ] || die "no $ssp"
 
 # 3. Validators on the scenario FMU.
-fmu="$out/ssp/UamScenario.fmu"
-v=$("$venv/bin/fmpy" validate "$fmu" 2>&1)
-if [ $? -eq 0 ] && [ "$v" = "No problems found." ]; then ok "UamScenario: fmpy validate"; else bad "UamScenario: fmpy validate: $v"; fi
-v=$("$venv/bin/fmutool" -input "$fmu" -check 2>&1)
-rc=$?
-if [ $rc -eq 0 ] && ! grep -qv '^INFO' <<<"$v" && grep -q 'compliant with FMI-2.0' <<<"$v" \
-    && grep -q 'No semantic error' <<<"$v"; then
-    ok "UamScenario: fmutool -check"
-else
-    bad "UamScenario: fmutool -check (rc $rc): $v"
-fi
+validate_fmu UamScenario "$out/ssp/UamScenario.fmu"
 
 # 4. Schemas.
 v=$("$py" - "$ssp" 2>&1 <<'PY'

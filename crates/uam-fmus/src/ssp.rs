@@ -301,24 +301,40 @@ fn value_xml(v: Value) -> String {
 pub fn parameter_values(set: &ParameterSet) -> String {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    write_parameter_set(
+        &mut x,
+        "",
+        "xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
+         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" ",
+        set.name,
+        set.values.iter().map(|(c, name, v)| (format!("{c}.{name}"), *v)),
+    );
+    x
+}
+
+/// One `<ssv:ParameterSet>` named `name` with `(parameter name, value)` pairs, every line
+/// prefixed by `indent`; `attrs` (namespace declarations, ending in a space) go first.
+fn write_parameter_set(
+    x: &mut String,
+    indent: &str,
+    attrs: &str,
+    name: &str,
+    values: impl IntoIterator<Item = (String, Value)>,
+) {
     let _ = writeln!(
         x,
-        "<ssv:ParameterSet xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
-         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">",
-        escape(set.name)
+        "{indent}<ssv:ParameterSet {attrs}version=\"1.0\" name=\"{}\">\n{indent}  <ssv:Parameters>",
+        escape(name)
     );
-    x.push_str("  <ssv:Parameters>\n");
-    for (c, name, v) in &set.values {
+    for (n, v) in values {
         let _ = writeln!(
             x,
-            "    <ssv:Parameter name=\"{}.{}\">{}</ssv:Parameter>",
-            escape(*c),
-            escape(*name),
-            value_xml(*v)
+            "{indent}    <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
+            escape(n.as_str()),
+            value_xml(v)
         );
     }
-    x.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
-    x
+    let _ = writeln!(x, "{indent}  </ssv:Parameters>\n{indent}</ssv:ParameterSet>");
 }
 
 /// Name of the inline component-level parameter set of the default bindings.
@@ -353,22 +369,15 @@ fn write_component_binding(x: &mut String, component: &str, sets: &[ParameterSet
     x.push_str(
         "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n",
     );
-    let _ = writeln!(
+    write_parameter_set(
         x,
-        "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n                <ssv:Parameters>",
-        escape(DEFAULT_SET_NAME)
+        "              ",
+        "",
+        DEFAULT_SET_NAME,
+        values.into_iter().map(|(n, v)| (n.to_owned(), v)),
     );
-    for (name, v) in values {
-        let _ = writeln!(
-            x,
-            "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
-            escape(name),
-            value_xml(v)
-        );
-    }
     x.push_str(
-        "                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          \
-         </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n",
+        "            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n",
     );
 }
 

@@ -205,12 +205,10 @@ fn shared_library_exports_exactly_the_api() {
     assert_eq!(exported, want);
 }
 
-/// `scripts/capi_install.sh PREFIX` (with the libraries of this test run)
-/// installs a layout that pkg-config finds; the error-path program builds
-/// from it both against the shared and the static library.
-#[test]
-fn install_script_and_pkg_config() {
-    let prefix = work_dir().join("prefix");
+/// A fresh `scripts/capi_install.sh` install of this test run's libraries into
+/// `work_dir()/name` (one prefix per test: tests run in parallel).
+fn install(name: &str) -> PathBuf {
+    let prefix = work_dir().join(name);
     let _ = std::fs::remove_dir_all(&prefix);
     run_ok(
         Command::new("bash")
@@ -218,6 +216,15 @@ fn install_script_and_pkg_config() {
             .arg(&prefix)
             .env("UAM_CAPI_LIBDIR", lib_dir()),
     );
+    prefix
+}
+
+/// `scripts/capi_install.sh PREFIX` (with the libraries of this test run)
+/// installs a layout that pkg-config finds; the error-path program builds
+/// from it both against the shared and the static library.
+#[test]
+fn install_script_and_pkg_config() {
+    let prefix = install("prefix");
     for f in [
         "include/uam_controller.h",
         "lib/libuam_controller.a",
@@ -261,14 +268,7 @@ fn install_script_and_pkg_config() {
 /// targets (cmake comes from `scripts/setup-test-env.sh`; a missing cmake fails the test).
 #[test]
 fn cmake_package_config() {
-    let prefix = work_dir().join("prefix-cmake");
-    let _ = std::fs::remove_dir_all(&prefix);
-    run_ok(
-        Command::new("bash")
-            .arg(repo_root().join("scripts/capi_install.sh"))
-            .arg(&prefix)
-            .env("UAM_CAPI_LIBDIR", lib_dir()),
-    );
+    let prefix = install("prefix-cmake");
     let src = work_dir().join("cmake-example");
     let build = src.join("build");
     let _ = std::fs::remove_dir_all(&src);

@@ -106,9 +106,10 @@ print(len(blocks))
 PY
 )
 for ((i = 0; i < n_snip; i++)); do
-    t0=$(date +%s.%N)
+    t0=$(date +%s%N)
     if v=$(cd "$tut" && "$py" "snippet$i.py" 2>&1); then
-        secs=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$t0" "$(date +%s.%N)")
+        ds=$((($(date +%s%N) - t0) / 100000000))
+        secs="$((ds / 10)).$((ds % 10))"
         ok "docs/cosimulation.md: Python snippet $((i + 1)) of $n_snip runs in $secs s ($(grep -v '^\[' <<<"$v" | tail -n 1 | cut -c1-80))"
     else
         bad "docs/cosimulation.md: Python snippet $((i + 1)) of $n_snip: $(tail -n 5 <<<"$v")"

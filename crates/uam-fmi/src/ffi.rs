@@ -117,6 +117,97 @@ struct Instance<M: Fmi2Model> {
     resource_location: Option<String>,
     /// FMU states created by this instance and not yet freed.
     saved: Vec<*mut SavedState<M>>,
+    /// The input checks of `fmi2Set*`'s hot path, by value reference.
+    inputs: InputChecks,
+    /// The getters of the Real variables, by value reference (`fmi2GetReal`'s hot path).
+    real_getters: Box<[Option<fn(&M) -> f64>]>,
+}
+
+/// The getters of `table`'s Real variables indexed by value reference (`None` elsewhere), so
+/// that `fmi2GetReal` finds a value's getter with one bounds check; value references beyond
+/// [`InputChecks::MAX_ENTRIES`] take the table lookup.
+fn real_getters<M>(table: &[ScalarVariable<M>]) -> Box<[Option<fn(&M) -> f64>]> {
+    let len = table
+        .iter()
+        .map(|v| v.value_reference as usize + 1)
+        .filter(|&n| n <= InputChecks::MAX_ENTRIES)
+        .max()
+        .unwrap_or(0);
+    let mut getters = vec![None; len];
+    for v in table {
+        if let (Some(g), VarType::Real(r)) = (getters.get_mut(v.value_reference as usize), &v.ty) {
+            *g = Some(r.get);
+        }
+    }
+    getters.into_boxed_slice()
+}
+
+/// What `fmi2Set*` checks for an input, by value reference, derived once per instance from
+/// the variable table ([`Fmi2Model::variables`]) so that setting an input costs a few
+/// instructions: the base type, `[min, max]` (±∞ when absent, Integer bounds as `f64`) and
+/// whether NaN/±∞ are accepted. Everything not found here (parameters, unknown value
+/// references, refused values) takes the full check, which logs why.
+struct InputChecks(Box<[InputCheck]>);
+
+#[derive(Clone, Copy)]
+struct InputCheck {
+    /// `None`: not an input with a setter (or no variable has this value reference).
+    base: Option<BaseType>,
+    accepts_non_finite: bool,
+    min: f64,
+    max: f64,
+}
+
+impl InputChecks {
+    /// Value references above this many entries are left to the full check (a sparse table
+    /// would otherwise make a large array).
+    const MAX_ENTRIES: usize = 1 << 16;
+
+    fn new<M>(table: &[ScalarVariable<M>]) -> InputChecks {
+        let none = InputCheck {
+            base: None,
+            accepts_non_finite: false,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+        };
+        let len = table
+            .iter()
+            .map(|v| v.value_reference as usize + 1)
+            .filter(|&n| n <= Self::MAX_ENTRIES)
+            .max()
+            .unwrap_or(0);
+        let mut checks = vec![none; len];
+        for v in table {
+            let Some(c) = checks.get_mut(v.value_reference as usize) else {
+                continue;
+            };
+            if v.causality != crate::variables::Causality::Input || !v.ty.has_setter() {
+                continue;
+            }
+            let (min, max, accepts_non_finite) = match &v.ty {
+                VarType::Real(r) => (r.min, r.max, r.accepts_non_finite),
+                VarType::Integer(i) => (i.min.map(f64::from), i.max.map(f64::from), false),
+                VarType::Boolean(_) | VarType::String(_) => (None, None, false),
+            };
+            *c = InputCheck {
+                base: Some(v.ty.base()),
+                accepts_non_finite,
+                min: min.unwrap_or(f64::NEG_INFINITY),
+                max: max.unwrap_or(f64::INFINITY),
+            };
+        }
+        InputChecks(checks.into_boxed_slice())
+    }
+
+    /// Whether `vr` is an input of type `ty` (in a state where inputs may be set) whose value
+    /// `x` passes the checks; `false` means "take the full check".
+    #[inline(always)]
+    fn accepts(&self, vr: fmi2ValueReference, ty: BaseType, x: f64, finite: bool) -> bool {
+        match self.0.get(vr as usize) {
+            Some(c) => c.base == Some(ty) && (finite || c.accepts_non_finite) && !(x < c.min) && !(x > c.max),
+            None => false,
+        }
+    }
 }
 
 impl<M: Fmi2Model> Instance<M> {
@@ -458,6 +549,8 @@ pub unsafe fn fmi2_instantiate<M: Fmi2Model>(
             logger,
             resource_location,
             saved: Vec::new(),
+            inputs: InputChecks::new(M::variables()),
+            real_getters: real_getters(M::variables()),
         });
         Box::into_raw(instance).cast()
     }));
@@ -669,7 +762,9 @@ fn lookup_failed<M>(
     }
 }
 
-/// The common body of the four getters: `read` gets the value of a variable of the right type.
+/// The common body of the four getters: `fast` gets a value straight from the instance's
+/// by-value-reference table if it can (`None`: ask the variable table), `read` gets the value
+/// of a variable of the right type.
 ///
 /// # Safety
 /// See the [module documentation](self).
@@ -680,6 +775,7 @@ unsafe fn get_values<M: Fmi2Model, T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
+    fast: impl Fn(&Instance<M>, fmi2ValueReference) -> Option<T>,
     read: impl Fn(&VarType<M>, &M) -> Option<T>,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
@@ -695,6 +791,10 @@ unsafe fn get_values<M: Fmi2Model, T>(
             };
             let table = M::variables();
             for (&r, out) in vrs.iter().zip(values.iter_mut()) {
+                if let Some(x) = fast(inst, r) {
+                    *out = x;
+                    continue;
+                }
                 let var = match lookup(&inst.logger, f, table, r, ty) {
                     Ok(v) => v,
                     Err(status) => return status,
@@ -721,10 +821,22 @@ pub unsafe fn fmi2_get_real<M: Fmi2Model>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        get_values::<M, fmi2Real>(c, Function::GetReal, BaseType::Real, vr, nvr, value, |ty, m| match ty {
-            VarType::Real(r) => Some((r.get)(m)),
-            _ => None,
-        })
+        get_values::<M, fmi2Real>(
+            c,
+            Function::GetReal,
+            BaseType::Real,
+            vr,
+            nvr,
+            value,
+            |inst, r| match inst.real_getters.get(r as usize) {
+                Some(Some(get)) => Some(get(&inst.model)),
+                _ => None,
+            },
+            |ty, m| match ty {
+                VarType::Real(r) => Some((r.get)(m)),
+                _ => None,
+            },
+        )
     }
 }
 
@@ -747,6 +859,7 @@ pub unsafe fn fmi2_get_integer<M: Fmi2Model>(
             vr,
             nvr,
             value,
+            |_, _| None,
             |ty, m| match ty {
                 VarType::Integer(i) => Some((i.get)(m)),
                 _ => None,
@@ -774,6 +887,7 @@ pub unsafe fn fmi2_get_boolean<M: Fmi2Model>(
             vr,
             nvr,
             value,
+            |_, _| None,
             |ty, m| match ty {
                 VarType::Boolean(b) => Some(if (b.get)(m) { FMI2_TRUE } else { FMI2_FALSE }),
                 _ => None,
@@ -802,6 +916,7 @@ pub unsafe fn fmi2_get_string<M: Fmi2Model>(
             vr,
             nvr,
             value,
+            |_, _| None,
             |ty, m| match ty {
                 VarType::String(s) => Some((s.get)(m).as_ptr()),
                 _ => None,
@@ -814,12 +929,17 @@ pub unsafe fn fmi2_get_string<M: Fmi2Model>(
 /// and value is checked (so a rejected call changes nothing the harness can check), then the
 /// model's setters run in order.
 ///
-/// `check` validates a value for a variable (type, finiteness, range) and returns a message
-/// on failure; `apply` calls the setter.
+/// The hot path: an input, set in a state that allows inputs, whose value passes the
+/// instance's [`InputChecks`] is accepted at once. `valid` gives the value as `f64` for the
+/// range check and whether it is finite (`None`: always take the full check, e.g. a NULL or
+/// non-UTF-8 string). Anything else takes the full check ([`validate`]: value reference,
+/// permission by causality, variability and initial, then `check` with its message).
+/// `apply` calls the setter.
 ///
 /// # Safety
 /// See the [module documentation](self).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 unsafe fn set_values<M: Fmi2Model, T: Copy>(
     c: fmi2Component,
     f: Function,
@@ -827,6 +947,7 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
+    valid: impl Fn(T) -> Option<(f64, bool)>,
     check: impl Fn(&VarType<M>, T) -> Result<(), String>,
     apply: impl Fn(&VarType<M>, &mut M, T) -> Result<(), String>,
 ) -> fmi2Status {
@@ -843,26 +964,20 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
             };
             let table = M::variables();
             let state = inst.progress.state;
+            let inputs_settable = matches!(
+                state,
+                State::StepComplete | State::Instantiated | State::InitializationMode
+            );
             for (&r, &x) in vrs.iter().zip(values) {
-                let var = match lookup(&inst.logger, f, table, r, ty) {
-                    Ok(v) => v,
-                    Err(status) => return status,
+                let fast = match valid(x) {
+                    Some((v, finite)) => inputs_settable && inst.inputs.accepts(r, ty, v, finite),
+                    None => false,
                 };
-                if let Err(why) = var.settable_in(state) {
-                    return fail(
-                        &inst.logger,
-                        f,
-                        format_args!(
-                            "cannot set {:?} (vr {r}, causality={}, variability={}) in state {}: {why}",
-                            var.name,
-                            var.causality.as_str(),
-                            var.variability.as_str(),
-                            state.name()
-                        ),
-                    );
-                }
-                if let Err(why) = check(&var.ty, x) {
-                    return fail(&inst.logger, f, format_args!("{:?} (vr {r}): {why}", var.name));
+                if !fast {
+                    let found = find(table, r);
+                    if let Err(status) = validate(&inst.logger, f, ty, state, r, found, |v| check(&v.ty, x)) {
+                        return status;
+                    }
                 }
             }
             for (&r, &x) in vrs.iter().zip(values) {
@@ -876,6 +991,40 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
             fmi2Status::OK
         })
     }
+}
+
+/// The full check of one value for `fmi2Set*` (the slow path: parameters, start values, and
+/// everything refused), with the error logged: unknown or wrongly typed value reference,
+/// `found` not settable in `state`, or the value itself (`check`).
+#[cold]
+#[inline(never)]
+fn validate<M>(
+    logger: &Logger,
+    f: Function,
+    ty: BaseType,
+    state: State,
+    r: fmi2ValueReference,
+    found: Option<&ScalarVariable<M>>,
+    check: impl FnOnce(&ScalarVariable<M>) -> Result<(), String>,
+) -> Result<(), fmi2Status> {
+    let var = match found {
+        Some(v) if v.ty.base() == ty => v,
+        other => return Err(lookup_failed(logger, f, r, other, ty)),
+    };
+    if let Err(why) = var.settable_in(state) {
+        return Err(fail(
+            logger,
+            f,
+            format_args!(
+                "cannot set {:?} (vr {r}, causality={}, variability={}) in state {}: {why}",
+                var.name,
+                var.causality.as_str(),
+                var.variability.as_str(),
+                state.name()
+            ),
+        ));
+    }
+    check(var).map_err(|why| fail(logger, f, format_args!("{:?} (vr {r}): {why}", var.name)))
 }
 
 /// `fmi2SetReal`: rejects NaN/±inf and values outside `[min, max]`.
@@ -897,6 +1046,7 @@ pub unsafe fn fmi2_set_real<M: Fmi2Model>(
             vr,
             nvr,
             value,
+            |x| Some((x, x.is_finite())),
             |ty, x| match ty {
                 VarType::Real(r) => {
                     if !x.is_finite() && !r.accepts_non_finite {
@@ -936,6 +1086,7 @@ pub unsafe fn fmi2_set_integer<M: Fmi2Model>(
             vr,
             nvr,
             value,
+            |x| Some((f64::from(x), true)),
             |ty, x| match ty {
                 VarType::Integer(i) => {
                     if i.min.is_some_and(|lo| x < lo) || i.max.is_some_and(|hi| x > hi) {
@@ -973,6 +1124,7 @@ pub unsafe fn fmi2_set_boolean<M: Fmi2Model>(
             vr,
             nvr,
             value,
+            |_| Some((0.0, true)),
             |ty, _| match ty {
                 VarType::Boolean(_) => Ok(()),
                 _ => Err("not a Boolean variable".to_owned()),
@@ -1006,6 +1158,7 @@ pub unsafe fn fmi2_set_string<M: Fmi2Model>(
             vr,
             nvr,
             value,
+            |x| matches!(opt_str(x), Some(Ok(_))).then_some((0.0, true)),
             |ty, x| match ty {
                 VarType::String(_) => match opt_str(x) {
                     None => Err("the string is NULL".to_owned()),

@@ -132,6 +132,7 @@ impl Logger {
         self.index_of(category).is_some()
     }
 
+    #[inline]
     fn index_enabled(&self, index: usize) -> bool {
         self.callback.is_some() && (self.enabled & ((1 << index) | (1 << LOG_ALL))) != 0
     }
@@ -191,6 +192,7 @@ impl Logger {
     }
 
     /// Traces a function call (category `logCalls`); the closure formats only if enabled.
+    #[inline]
     pub(crate) fn trace(&self, message: impl FnOnce() -> String) {
         if self.index_enabled(LOG_CALLS) {
             self.emit(fmi2Status::OK, LOG_CALLS, format_args!("{}", message()));

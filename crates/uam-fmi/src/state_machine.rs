@@ -91,6 +91,7 @@ impl StateMask {
     }
 
     /// Whether `state` is in the set.
+    #[inline]
     pub const fn contains(self, state: State) -> bool {
         self.0 & state.bit() != 0
     }
@@ -261,6 +262,7 @@ impl Function {
     ///
     /// `fmi2FreeInstance` is listed as the spec has it, but the harness frees an instance in
     /// every state (freeing is always the safe thing to do).
+    #[inline]
     pub const fn allowed_states(self) -> StateMask {
         match self {
             // No instance involved; the chart allows them everywhere (and before instantiation).
@@ -302,6 +304,7 @@ impl Function {
     ///
     /// Outcomes other than success are handled by the caller: `fmi2Error` always leads to
     /// [`State::Error`], `fmi2Discard` from `fmi2DoStep` to [`State::StepFailed`].
+    #[inline]
     pub const fn next_state(self, from: State) -> State {
         match self {
             Function::EnterInitializationMode => InitializationMode,

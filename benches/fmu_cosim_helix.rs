@@ -2,7 +2,8 @@
 //! (`uam_sim::runner::run`, which keeps a `Record` per sample) and through both FMUs via the `fmi`
 //! crate (the same loop, reading every CSV column once per sample). Goal: FMU ≤ 1.1× native.
 //!
-//! `cargo bench -p uam --bench fmu_cosim_helix` (about a minute).
+//! `cargo bench -p uam --bench fmu_cosim_helix` (about a minute); `scripts/bench_instructions.sh`
+//! prints the same comparison in instructions (callgrind), which do not move with the load.
 //!
 //! Load-independent measure: with `UAM_BENCH_ONCE=native` the binary runs the native helix once
 //! (no criterion); with `UAM_BENCH_ONCE=fmu` the native helix (for the column names) and then

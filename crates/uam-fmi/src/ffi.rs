@@ -120,13 +120,16 @@ struct Instance<M: Fmi2Model> {
     /// The input checks of `fmi2Set*`'s hot path, by value reference.
     inputs: InputChecks,
     /// The getters of the Real variables, by value reference (`fmi2GetReal`'s hot path).
-    real_getters: Box<[Option<fn(&M) -> f64>]>,
+    real_getters: RealGetters<M>,
 }
+
+/// Getters of Real variables by value reference.
+type RealGetters<M> = Box<[Option<fn(&M) -> f64>]>;
 
 /// The getters of `table`'s Real variables indexed by value reference (`None` elsewhere), so
 /// that `fmi2GetReal` finds a value's getter with one bounds check; value references beyond
 /// [`InputChecks::MAX_ENTRIES`] take the table lookup.
-fn real_getters<M>(table: &[ScalarVariable<M>]) -> Box<[Option<fn(&M) -> f64>]> {
+fn real_getters<M>(table: &[ScalarVariable<M>]) -> RealGetters<M> {
     let len = table
         .iter()
         .map(|v| v.value_reference as usize + 1)
@@ -204,7 +207,10 @@ impl InputChecks {
     #[inline(always)]
     fn accepts(&self, vr: fmi2ValueReference, ty: BaseType, x: f64, finite: bool) -> bool {
         match self.0.get(vr as usize) {
-            Some(c) => c.base == Some(ty) && (finite || c.accepts_non_finite) && !(x < c.min) && !(x > c.max),
+            Some(c) => {
+                // NaN (when accepted) passes the range check, as in the full check.
+                c.base == Some(ty) && (finite || c.accepts_non_finite) && (x.is_nan() || (x >= c.min && x <= c.max))
+            }
             None => false,
         }
     }
@@ -768,6 +774,7 @@ fn lookup_failed<M>(
 ///
 /// # Safety
 /// See the [module documentation](self).
+#[allow(clippy::too_many_arguments)]
 unsafe fn get_values<M: Fmi2Model, T>(
     c: fmi2Component,
     f: Function,

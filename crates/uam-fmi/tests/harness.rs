@@ -334,3 +334,243 @@ fn instantiate_requires_callbacks_and_frees_cleanly() {
         ffi::fmi2_free_instance::<Edge>(c);
     }
 }
+
+/// A model whose inputs have bounds, gaps in the value references and every kind of input,
+/// for checking `fmi2Set*`'s and `fmi2GetReal`'s by-value-reference fast paths against the
+/// variable table.
+#[derive(Clone, Serialize, Deserialize)]
+struct Ranged {
+    x: [f64; 4],
+    n: i32,
+    b: bool,
+}
+
+type R = ScalarVariable<Ranged>;
+
+static RANGED_VARIABLES: [R; 7] = [
+    R::real(0, "bounded", |m| m.x[0])
+        .input()
+        .setter(|m, v| {
+            m.x[0] = v;
+            Ok(())
+        })
+        .start(0.0)
+        .min(-1.0)
+        .max(2.0),
+    R::real(3, "free", |m| m.x[1])
+        .input()
+        .setter(|m, v| {
+            m.x[1] = v;
+            Ok(())
+        })
+        .start(0.0),
+    R::real(5, "held", |m| m.x[2])
+        .input()
+        .setter(|m, v| {
+            m.x[2] = v;
+            Ok(())
+        })
+        .accept_non_finite()
+        .start(0.0)
+        .min(0.0),
+    R::integer(6, "count", |m| m.n)
+        .input()
+        .setter_int(|m, v| {
+            m.n = v;
+            Ok(())
+        })
+        .start_int(0)
+        .min_int(-3)
+        .max_int(3),
+    R::real(7, "k", |m| m.x[3])
+        .parameter()
+        .tunable()
+        .setter(|m, v| {
+            m.x[3] = v;
+            Ok(())
+        })
+        .start(1.0)
+        .min(0.0),
+    R::real(8, "sum", |m| m.x[0] + m.x[1]).output(),
+    R::boolean(9, "on", |m| m.b).input().setter_bool(|m, v| {
+        m.b = v;
+        Ok(())
+    }),
+];
+
+impl Fmi2Model for Ranged {
+    const MODEL_NAME: &'static str = "Ranged";
+    const MODEL_IDENTIFIER: &'static str = "ranged";
+    const GUID: &'static str = "{ranged-guid}";
+    const DESCRIPTION: &'static str = "Inputs with bounds";
+
+    fn variables() -> &'static [R] {
+        &RANGED_VARIABLES
+    }
+
+    fn instantiate(_: Option<&str>) -> Result<Self, String> {
+        Ok(Ranged {
+            x: [0.0, 0.0, 0.0, 1.0],
+            n: 0,
+            b: false,
+        })
+    }
+
+    fn do_step(&mut self, _: f64, _: f64, _: &Logger) -> Result<StepOutcome, StepError> {
+        Ok(StepOutcome::Completed)
+    }
+}
+
+/// A `Ranged` instance in state 0 (Instantiated), 1 (InitializationMode) or 2 (StepComplete).
+fn ranged_in(state: usize) -> fmi2Component {
+    let guid = CString::new(Ranged::GUID).unwrap();
+    let c = unsafe {
+        ffi::fmi2_instantiate::<Ranged>(
+            c"ranged".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            ptr::null(),
+            &NO_LOGGER,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    assert!(!c.is_null());
+    unsafe {
+        if state >= 1 {
+            assert_eq!(ffi::fmi2_enter_initialization_mode::<Ranged>(c), fmi2Status::OK);
+        }
+        if state >= 2 {
+            assert_eq!(ffi::fmi2_exit_initialization_mode::<Ranged>(c), fmi2Status::OK);
+        }
+    }
+    c
+}
+
+/// Every value reference (including the gaps and those past the table) × Real values at,
+/// inside and beyond the bounds and non-finite × the three states where inputs may be set:
+/// `fmi2SetReal`/`fmi2SetInteger` accept exactly what the variable table allows (the full
+/// check), whichever path decides, and a refused value anywhere in a call changes nothing.
+#[test]
+fn fast_paths_agree_with_the_variable_table() {
+    let table = Ranged::variables();
+    let states = [
+        uam_fmi::state_machine::State::Instantiated,
+        uam_fmi::state_machine::State::InitializationMode,
+        uam_fmi::state_machine::State::StepComplete,
+    ];
+    let reals = [
+        0.0,
+        -1.0,
+        2.0,
+        -1.0 - 1e-12,
+        2.0 + 1e-12,
+        1e300,
+        -1e300,
+        f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for (s, &state) in states.iter().enumerate() {
+        for vr in 0..12u32 {
+            let var = table.iter().find(|v| v.value_reference == vr);
+            let settable = var.is_some_and(|v| v.settable_in(state).is_ok());
+            for &x in &reals {
+                let expected = match var.map(|v| &v.ty) {
+                    Some(uam_fmi::variables::VarType::Real(r)) => {
+                        settable
+                            && (x.is_finite() || r.accepts_non_finite)
+                            && !r.min.is_some_and(|lo| x < lo)
+                            && !r.max.is_some_and(|hi| x > hi)
+                    }
+                    _ => false,
+                };
+                let c = ranged_in(s);
+                let status = unsafe { ffi::fmi2_set_real::<Ranged>(c, &vr, 1, &x) };
+                let want = if expected { fmi2Status::OK } else { fmi2Status::Error };
+                assert_eq!(status, want, "fmi2SetReal vr {vr} = {x} in {state:?}");
+                // (fmi2GetReal is not allowed before initialization mode.)
+                if expected && s >= 1 {
+                    let mut got = 0.0;
+                    assert_eq!(
+                        unsafe { ffi::fmi2_get_real::<Ranged>(c, &vr, 1, &mut got) },
+                        fmi2Status::OK
+                    );
+                    assert!(got == x || (got.is_nan() && x.is_nan()), "vr {vr}: set {x}, got {got}");
+                }
+                unsafe { ffi::fmi2_free_instance::<Ranged>(c) };
+            }
+            for n in [-4, -3, 0, 3, 4, i32::MIN, i32::MAX] {
+                let expected = match var.map(|v| &v.ty) {
+                    Some(uam_fmi::variables::VarType::Integer(i)) => {
+                        settable && i.min.is_none_or(|lo| n >= lo) && i.max.is_none_or(|hi| n <= hi)
+                    }
+                    _ => false,
+                };
+                let c = ranged_in(s);
+                let status = unsafe { ffi::fmi2_set_integer::<Ranged>(c, &vr, 1, &n) };
+                let want = if expected { fmi2Status::OK } else { fmi2Status::Error };
+                assert_eq!(status, want, "fmi2SetInteger vr {vr} = {n} in {state:?}");
+                unsafe { ffi::fmi2_free_instance::<Ranged>(c) };
+            }
+        }
+        // One refused value in a call: nothing of the call is applied.
+        let c = ranged_in(s);
+        unsafe {
+            let vrs = [3u32, 0, 3];
+            assert_eq!(
+                ffi::fmi2_set_real::<Ranged>(c, vrs.as_ptr(), 3, [5.0, 3.0, 6.0].as_ptr()),
+                fmi2Status::Error
+            );
+            if s >= 1 {
+                // fmi2Get* stays allowed in the Error state: `free` was not changed.
+                let mut got = f64::NAN;
+                assert_eq!(ffi::fmi2_get_real::<Ranged>(c, &3, 1, &mut got), fmi2Status::OK);
+                assert_eq!(got, 0.0);
+            }
+            ffi::fmi2_free_instance::<Ranged>(c);
+        }
+    }
+    // fmi2GetReal: every Real variable through its getter, anything else refused.
+    for vr in 0..12u32 {
+        let c = ranged_in(2);
+        let mut got = f64::NAN;
+        let status = unsafe { ffi::fmi2_get_real::<Ranged>(c, &vr, 1, &mut got) };
+        match table.iter().find(|v| v.value_reference == vr).map(|v| &v.ty) {
+            Some(uam_fmi::variables::VarType::Real(r)) => {
+                assert_eq!(status, fmi2Status::OK, "fmi2GetReal vr {vr}");
+                assert_eq!(got, (r.get)(&Ranged::instantiate(None).unwrap()), "vr {vr}");
+            }
+            _ => assert_eq!(status, fmi2Status::Error, "fmi2GetReal vr {vr}"),
+        }
+        unsafe { ffi::fmi2_free_instance::<Ranged>(c) };
+    }
+}
+
+/// The instance-held tables are per instance: a value set on one instance is not seen by
+/// another, and a multi-value `fmi2SetReal` applies the values in order (the last wins).
+#[test]
+fn values_are_applied_in_order_per_instance() {
+    let (a, b) = (ranged_in(2), ranged_in(2));
+    unsafe {
+        let vrs = [3u32, 0, 3];
+        assert_eq!(
+            ffi::fmi2_set_real::<Ranged>(a, vrs.as_ptr(), 3, [5.0, 1.5, 6.0].as_ptr()),
+            fmi2Status::OK
+        );
+        let (mut x, mut y) = ([0.0; 2], [0.0; 2]);
+        let read = [3u32, 8];
+        assert_eq!(
+            ffi::fmi2_get_real::<Ranged>(a, read.as_ptr(), 2, x.as_mut_ptr()),
+            fmi2Status::OK
+        );
+        assert_eq!(
+            ffi::fmi2_get_real::<Ranged>(b, read.as_ptr(), 2, y.as_mut_ptr()),
+            fmi2Status::OK
+        );
+        assert_eq!(x, [6.0, 7.5]);
+        assert_eq!(y, [0.0, 0.0]);
+        ffi::fmi2_free_instance::<Ranged>(a);
+        ffi::fmi2_free_instance::<Ranged>(b);
+    }
+}

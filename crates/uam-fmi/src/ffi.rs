@@ -15,6 +15,13 @@
 //!   every call that returns `fmi2Error` moves the instance to State Error, from where only
 //!   those (and the getters, for debugging) are allowed.
 //!
+//! * **Hot path**: `fmi2Instantiate` derives two small tables indexed by value reference from
+//!   the variable table (the input checks of `fmi2Set*` and the getters of the Real
+//!   variables), so that setting an input or reading a Real costs a bounds check and a few
+//!   comparisons; everything these tables do not cover (parameters, start values, unknown or
+//!   wrongly typed value references, refused values) takes the full check against the
+//!   variable table, which logs why. `tests/harness.rs` checks that both paths agree.
+//!
 //! The get/set/do-step paths allocate nothing of their own (only when a message is logged).
 //!
 //! # Safety

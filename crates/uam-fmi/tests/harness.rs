@@ -471,11 +471,20 @@ fn fast_paths_agree_with_the_variable_table() {
         f64::INFINITY,
         f64::NEG_INFINITY,
     ];
+    let ints = [-4, -3, 0, 3, 4, i32::MIN, i32::MAX];
+    // Under Miri (scripts/miri_checks.sh, on the CI's critical path) a subset that still
+    // takes every branch (inside, above max, NaN, -inf; inside, above max): the point there
+    // is undefined behaviour in the table code, not the coverage of the values.
+    let (reals, ints): (&[f64], &[i32]) = if cfg!(miri) {
+        (&[0.0, 2.0 + 1e-12, f64::NAN, f64::NEG_INFINITY], &[0, 4])
+    } else {
+        (&reals, &ints)
+    };
     for (s, &state) in states.iter().enumerate() {
         for vr in 0..12u32 {
             let var = table.iter().find(|v| v.value_reference == vr);
             let settable = var.is_some_and(|v| v.settable_in(state).is_ok());
-            for &x in &reals {
+            for &x in reals {
                 let expected = match var.map(|v| &v.ty) {
                     Some(uam_fmi::variables::VarType::Real(r)) => {
                         settable
@@ -500,7 +509,7 @@ fn fast_paths_agree_with_the_variable_table() {
                 }
                 unsafe { ffi::fmi2_free_instance::<Ranged>(c) };
             }
-            for n in [-4, -3, 0, 3, 4, i32::MIN, i32::MAX] {
+            for &n in ints {
                 let expected = match var.map(|v| &v.ty) {
                     Some(uam_fmi::variables::VarType::Integer(i)) => {
                         settable && i.min.is_none_or(|lo| n >= lo) && i.max.is_none_or(|hi| n <= hi)

@@ -133,17 +133,26 @@ struct Instance<M: Fmi2Model> {
 /// Getters of Real variables by value reference.
 type RealGetters<M> = Box<[Option<fn(&M) -> f64>]>;
 
-/// The getters of `table`'s Real variables indexed by value reference (`None` elsewhere), so
-/// that `fmi2GetReal` finds a value's getter with one bounds check; value references beyond
-/// [`InputChecks::MAX_ENTRIES`] take the table lookup.
-fn real_getters<M>(table: &[ScalarVariable<M>]) -> RealGetters<M> {
-    let len = table
+/// Value references above this many entries are left to the variable-table lookup by the
+/// by-value-reference tables (a sparse table would otherwise make a large array).
+const MAX_BY_VR: usize = 1 << 16;
+
+/// The length of a table indexed by value reference that holds every variable of `table`
+/// whose value reference is below [`MAX_BY_VR`].
+fn by_vr_len<M>(table: &[ScalarVariable<M>]) -> usize {
+    table
         .iter()
         .map(|v| v.value_reference as usize + 1)
-        .filter(|&n| n <= InputChecks::MAX_ENTRIES)
+        .filter(|&n| n <= MAX_BY_VR)
         .max()
-        .unwrap_or(0);
-    let mut getters = vec![None; len];
+        .unwrap_or(0)
+}
+
+/// The getters of `table`'s Real variables indexed by value reference (`None` elsewhere), so
+/// that `fmi2GetReal` finds a value's getter with one bounds check; value references beyond
+/// [`MAX_BY_VR`] take the table lookup.
+fn real_getters<M>(table: &[ScalarVariable<M>]) -> RealGetters<M> {
+    let mut getters = vec![None; by_vr_len(table)];
     for v in table {
         if let (Some(g), VarType::Real(r)) = (getters.get_mut(v.value_reference as usize), &v.ty) {
             *g = Some(r.get);
@@ -169,10 +178,6 @@ struct InputCheck {
 }
 
 impl InputChecks {
-    /// Value references above this many entries are left to the full check (a sparse table
-    /// would otherwise make a large array).
-    const MAX_ENTRIES: usize = 1 << 16;
-
     fn new<M>(table: &[ScalarVariable<M>]) -> InputChecks {
         let none = InputCheck {
             base: None,
@@ -180,13 +185,7 @@ impl InputChecks {
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
         };
-        let len = table
-            .iter()
-            .map(|v| v.value_reference as usize + 1)
-            .filter(|&n| n <= Self::MAX_ENTRIES)
-            .max()
-            .unwrap_or(0);
-        let mut checks = vec![none; len];
+        let mut checks = vec![none; by_vr_len(table)];
         for v in table {
             let Some(c) = checks.get_mut(v.value_reference as usize) else {
                 continue;

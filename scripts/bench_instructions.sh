@@ -8,7 +8,7 @@
 # both FMUs (the bench's `fmu_run`: the same loop via the `fmi` crate, every CSV column read
 # at each row), their ratio, and the FMU path's overhead per row. Only the two functions are
 # counted (`--toggle-collect`), so building the FMUs and loading them is not. Needs valgrind
-# (`apt-get install valgrind`); takes about two minutes.
+# (`apt-get install valgrind`); takes about a minute and a half.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "bench_instructions.sh: valgrind is not installed" >&2; exit 1; }

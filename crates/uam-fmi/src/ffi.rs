@@ -977,10 +977,7 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
             };
             let table = M::variables();
             let state = inst.progress.state;
-            let inputs_settable = matches!(
-                state,
-                State::StepComplete | State::Instantiated | State::InitializationMode
-            );
+            let inputs_settable = state.accepts_inputs();
             for (&r, &x) in vrs.iter().zip(values) {
                 let fast = match valid(x) {
                     Some((v, finite)) => inputs_settable && inst.inputs.accepts(r, ty, v, finite),

@@ -66,6 +66,16 @@ impl State {
         }
     }
 
+    /// Whether inputs may be set in this state (section 4.2.4: before and during
+    /// initialization, and between steps).
+    #[inline]
+    pub const fn accepts_inputs(self) -> bool {
+        matches!(
+            self,
+            State::Instantiated | State::InitializationMode | State::StepComplete
+        )
+    }
+
     const fn bit(self) -> u16 {
         1 << (self as u16)
     }

@@ -633,19 +633,6 @@ impl<M: 'static> ScalarVariable<M> {
         self.causality == Causality::Input || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx))
     }
 
-    /// The hot path of [`ScalarVariable::settable_in`]: an input with a setter, set in a state
-    /// where inputs may be set (between steps, or before and during initialization). `false`
-    /// means "ask `settable_in`", not "refused".
-    #[inline(always)]
-    pub fn settable_now(&self, state: State) -> bool {
-        self.causality == Causality::Input
-            && matches!(
-                state,
-                State::StepComplete | State::Instantiated | State::InitializationMode
-            )
-            && self.ty.has_setter()
-    }
-
     /// Whether `fmi2Set*` may change this variable in `state`; `Err` says why not.
     ///
     /// These are the footnotes of the call table in section 4.2.4:
@@ -653,7 +640,8 @@ impl<M: 'static> ScalarVariable<M> {
     /// * InitializationMode: variability ≠ constant and initial exact, or causality input;
     /// * StepComplete: causality input, or causality parameter with variability tunable.
     pub fn settable_in(&self, state: State) -> Result<(), &'static str> {
-        if self.settable_now(state) {
+        // The common case first: an input set where inputs may be set.
+        if self.causality == Causality::Input && state.accepts_inputs() && self.ty.has_setter() {
             return Ok(());
         }
         if !self.ty.has_setter() {

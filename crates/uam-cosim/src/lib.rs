@@ -13,9 +13,10 @@
 //! (Gauss–Seidel, controller first): plant outputs → controller inputs, scenario reference →
 //! controller, controller `doStep`, controller outputs → plant inputs, scenario reference
 //! (the plant's loss-of-control rule) and arm/payload → plant, record a row, plant `doStep`
-//! (not after the last row). Every [`Record`] is read back from the FMUs' outputs (one
-//! `fmi2GetReal` per FMU and row), so the CSV, the summary and the plots of `--via fmu` are the
-//! FMUs' own (bit-identical with the native run, `tests/via_fmu.rs` checks).
+//! (not after the last row). Each FMU's Real inputs are set in one `fmi2SetReal` per step.
+//! Every [`Record`] is read back from the FMUs' outputs (one `fmi2GetReal` per FMU and row), so
+//! the CSV, the summary and the plots of `--via fmu` are the FMUs' own (bit-identical with the
+//! native run, `tests/via_fmu.rs` checks).
 //!
 //! The per-step path formats no strings and allocates nothing: error descriptions are built
 //! only when a call fails.
@@ -387,13 +388,20 @@ pub struct CoSim {
     /// Next communication point index (`t_k = k·dt`); a master that restores an FMU state
     /// sets it to the state's point.
     pub k: usize,
-    p2c: (Vec<u32>, Vec<u32>),
-    c2p: (Vec<u32>, Vec<u32>),
-    buf: Vec<f64>,
-    reference: [u32; 11],
-    /// `ref.pE/pN/pU/theta/psi` of the plant (its loss-of-control rule), and the arm
-    /// commands: one `fmi2SetReal`.
-    plant_inputs: [u32; 8],
+    /// The plant outputs connected to controller inputs.
+    p2c: Vec<u32>,
+    /// The controller outputs connected to plant inputs.
+    c2p: Vec<u32>,
+    /// The controller's Real inputs, set in one `fmi2SetReal` per step: the connected ones
+    /// (in the order of `p2c`), then the scenario's reference (`ref.pE/pN/pU/theta/psi`, `ref.v*`,
+    /// `ref.a*`).
+    ctrl_in: Vec<u32>,
+    ctrl_buf: Vec<f64>,
+    /// The plant's Real inputs, set in one `fmi2SetReal` per step: the connected ones (in the
+    /// order of `c2p`), then `ref.pE/pN/pU/theta/psi` (its loss-of-control rule) and the arm
+    /// commands.
+    plant_in: Vec<u32>,
+    plant_buf: Vec<f64>,
     /// `payload.attached` of the plant and of the controller.
     payload_attached: (u32, u32),
     /// The configuration carries the arm (else the gripper is never closed).
@@ -439,7 +447,7 @@ impl CoSim {
                 )));
             }
         }
-        let reference = ctrl.vrs(&[
+        let reference: [u32; 11] = ctrl.vrs(&[
             p::REF_P[0],
             p::REF_P[1],
             p::REF_P[2],
@@ -452,7 +460,7 @@ impl CoSim {
             p::REF_A[1],
             p::REF_A[2],
         ])?;
-        let plant_inputs = plant.vrs(&[
+        let plant_inputs: [u32; 8] = plant.vrs(&[
             p::REF_P[0],
             p::REF_P[1],
             p::REF_P[2],
@@ -489,18 +497,20 @@ impl CoSim {
             g_hat_inv: cb.add(&ctrl, &p::G_HAT_INV.concat())?,
             health: ctrl.var(p::CTRL_HEALTH)?.vr,
         };
-        let buf = vec![0.0; p2c.0.len().max(c2p.0.len())];
+        let ctrl_in = [&p2c.1[..], &reference[..]].concat();
+        let plant_in = [&c2p.1[..], &plant_inputs[..]].concat();
         Ok(CoSim {
             ctrl,
             plant,
             scenario: spec.scenario(),
             dt: spec.controller_params().sample_period,
             k: 0,
-            p2c,
-            c2p,
-            buf,
-            reference,
-            plant_inputs,
+            p2c: p2c.0,
+            c2p: c2p.0,
+            ctrl_buf: vec![0.0; ctrl_in.len()],
+            ctrl_in,
+            plant_buf: vec![0.0; plant_in.len()],
+            plant_in,
             payload_attached,
             has_arm: spec.config.has_arm(),
             sample: None,
@@ -579,7 +589,7 @@ impl CoSim {
 
     /// Number of connections (plant → controller, controller → plant).
     pub fn connections(&self) -> (usize, usize) {
-        (self.p2c.0.len(), self.c2p.0.len())
+        (self.p2c.len(), self.c2p.len())
     }
 
     pub fn time(&self) -> f64 {
@@ -591,31 +601,27 @@ impl CoSim {
     pub fn exchange_and_step_controller(&mut self) -> Result<(), MasterError> {
         let t = self.time();
         let s = self.sample_at(self.k);
-        let n = self.p2c.0.len();
-        let r = self.plant.inst.get_real(&self.p2c.0, &mut self.buf[..n]);
+        let (connected, reference) = self.ctrl_buf.split_at_mut(self.p2c.len());
+        let r = self.plant.inst.get_real(&self.p2c, connected);
         r.map_err(self.plant.fail(|| "fmi2GetReal"))?;
-        let r = self.ctrl.inst.set_real(&self.p2c.1, &self.buf[..n]);
-        r.map_err(self.ctrl.fail(|| "fmi2SetReal"))?;
-        let reference = [
+        reference.copy_from_slice(&[
             s.p_enu[0], s.p_enu[1], s.p_enu[2], s.theta, s.psi, s.v_enu[0], s.v_enu[1], s.v_enu[2], s.a_enu[0],
             s.a_enu[1], s.a_enu[2],
-        ];
-        let r = self.ctrl.inst.set_real(&self.reference, &reference);
+        ]);
+        let r = self.ctrl.inst.set_real(&self.ctrl_in, &self.ctrl_buf);
         r.map_err(self.ctrl.fail(|| "fmi2SetReal"))?;
         let gripper = [i32::from(s.payload_attached && self.has_arm)];
         let r = self.ctrl.inst.set_boolean(&[self.payload_attached.1], &gripper);
         r.map_err(self.ctrl.fail(|| "fmi2SetBoolean"))?;
         let r = self.ctrl.inst.do_step(t, self.dt, true);
         r.map_err(self.ctrl.fail(|| format!("fmi2DoStep at t = {t}")))?;
-        let n = self.c2p.0.len();
-        let r = self.ctrl.inst.get_real(&self.c2p.0, &mut self.buf[..n]);
+        let (connected, inputs) = self.plant_buf.split_at_mut(self.c2p.len());
+        let r = self.ctrl.inst.get_real(&self.c2p, connected);
         r.map_err(self.ctrl.fail(|| "fmi2GetReal"))?;
-        let r = self.plant.inst.set_real(&self.c2p.1, &self.buf[..n]);
-        r.map_err(self.plant.fail(|| "fmi2SetReal"))?;
-        let plant_inputs = [
+        inputs.copy_from_slice(&[
             s.p_enu[0], s.p_enu[1], s.p_enu[2], s.theta, s.psi, s.q_cmd[0], s.q_cmd[1], s.q_cmd[2],
-        ];
-        let r = self.plant.inst.set_real(&self.plant_inputs, &plant_inputs);
+        ]);
+        let r = self.plant.inst.set_real(&self.plant_in, &self.plant_buf);
         r.map_err(self.plant.fail(|| "fmi2SetReal"))?;
         let r = self.plant.inst.set_boolean(&[self.payload_attached.0], &gripper);
         r.map_err(self.plant.fail(|| "fmi2SetBoolean"))?;

@@ -15,10 +15,10 @@
 //!   every call that returns `fmi2Error` moves the instance to State Error, from where only
 //!   those (and the getters, for debugging) are allowed.
 //!
-//! * **Hot path**: `fmi2Instantiate` derives two small tables indexed by value reference from
-//!   the variable table (the input checks of `fmi2Set*` and the getters of the Real
-//!   variables), so that setting an input or reading a Real costs a bounds check and a few
-//!   comparisons; everything these tables do not cover (parameters, start values, unknown or
+//! * **Hot path**: `fmi2Instantiate` derives small tables indexed by value reference from the
+//!   variable table (`FastPaths`: the input checks of `fmi2Set*` — base type and one
+//!   interval — and the getters and setters of the Real variables), so that setting an input
+//!   or reading a Real costs a bounds check, a few comparisons and the model's function; everything these tables do not cover (parameters, start values, unknown or
 //!   wrongly typed value references, refused values) takes the full check against the
 //!   variable table, which logs why. `tests/harness.rs` checks that both paths agree.
 //!
@@ -124,14 +124,29 @@ struct Instance<M: Fmi2Model> {
     resource_location: Option<String>,
     /// FMU states created by this instance and not yet freed.
     saved: Vec<*mut SavedState<M>>,
-    /// The input checks of `fmi2Set*`'s hot path, by value reference.
+    /// The hot paths' tables (apart from `model`, so that a setter found in them can run on it).
+    fast: FastPaths<M>,
+}
+
+/// The tables of the `fmi2Get*`/`fmi2Set*` hot paths, by value reference, derived from the
+/// variable table ([`Fmi2Model::variables`]) in `fmi2Instantiate`.
+struct FastPaths<M> {
+    /// The input checks of `fmi2Set*`.
     inputs: InputChecks,
-    /// The getters of the Real variables, by value reference (`fmi2GetReal`'s hot path).
+    /// The getters of the Real variables (`fmi2GetReal`).
     real_getters: RealGetters<M>,
+    /// The setters of the Real variables (`fmi2SetReal`).
+    real_setters: RealSetters<M>,
 }
 
 /// Getters of Real variables by value reference.
 type RealGetters<M> = Box<[Option<fn(&M) -> f64>]>;
+
+/// A model's setter of one variable of type `T`.
+type Setter<M, T> = fn(&mut M, T) -> Result<(), String>;
+
+/// Setters of Real variables by value reference.
+type RealSetters<M> = Box<[Option<Setter<M, f64>>]>;
 
 /// Value references above this many entries are left to the variable-table lookup by the
 /// by-value-reference tables (a sparse table would otherwise make a large array).
@@ -161,29 +176,41 @@ fn real_getters<M>(table: &[ScalarVariable<M>]) -> RealGetters<M> {
     getters.into_boxed_slice()
 }
 
+/// The setters of `table`'s Real variables indexed by value reference (`None` elsewhere and
+/// for read-only ones), like [`real_getters`].
+fn real_setters<M>(table: &[ScalarVariable<M>]) -> RealSetters<M> {
+    let mut setters = vec![None; by_vr_len(table)];
+    for v in table {
+        if let (Some(s), VarType::Real(r)) = (setters.get_mut(v.value_reference as usize), &v.ty) {
+            *s = r.set;
+        }
+    }
+    setters.into_boxed_slice()
+}
+
 /// What `fmi2Set*` checks for an input, by value reference, derived once per instance from
 /// the variable table ([`Fmi2Model::variables`]) so that setting an input costs a few
-/// instructions: the base type, `[min, max]` (±∞ when absent, Integer bounds as `f64`) and
-/// whether NaN/±∞ are accepted. Everything not found here (parameters, unknown value
-/// references, refused values) takes the full check, which logs why.
+/// instructions: the base type and the interval `[lo, hi]` a value must lie in, which is
+/// `[min, max]` (±∞ when absent, Integer bounds as `f64`) narrowed to the finite numbers
+/// unless the variable accepts NaN/±∞. NaN lies in no interval, so an accepted NaN takes the
+/// full check too. Everything not found here (parameters, unknown value references, refused
+/// values) takes the full check, which logs why.
 struct InputChecks(Box<[InputCheck]>);
 
 #[derive(Clone, Copy)]
 struct InputCheck {
     /// `None`: not an input with a setter (or no variable has this value reference).
     base: Option<BaseType>,
-    accepts_non_finite: bool,
-    min: f64,
-    max: f64,
+    lo: f64,
+    hi: f64,
 }
 
 impl InputChecks {
     fn new<M>(table: &[ScalarVariable<M>]) -> InputChecks {
         let none = InputCheck {
             base: None,
-            accepts_non_finite: false,
-            min: f64::NEG_INFINITY,
-            max: f64::INFINITY,
+            lo: f64::NEG_INFINITY,
+            hi: f64::INFINITY,
         };
         let mut checks = vec![none; by_vr_len(table)];
         for v in table {
@@ -198,11 +225,14 @@ impl InputChecks {
                 VarType::Integer(i) => (i.min.map(f64::from), i.max.map(f64::from), false),
                 VarType::Boolean(_) | VarType::String(_) => (None, None, false),
             };
+            let (mut lo, mut hi) = (min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY));
+            if !accepts_non_finite {
+                (lo, hi) = (lo.max(f64::MIN), hi.min(f64::MAX));
+            }
             *c = InputCheck {
                 base: Some(v.ty.base()),
-                accepts_non_finite,
-                min: min.unwrap_or(f64::NEG_INFINITY),
-                max: max.unwrap_or(f64::INFINITY),
+                lo,
+                hi,
             };
         }
         InputChecks(checks.into_boxed_slice())
@@ -211,12 +241,9 @@ impl InputChecks {
     /// Whether `vr` is an input of type `ty` (in a state where inputs may be set) whose value
     /// `x` passes the checks; `false` means "take the full check".
     #[inline(always)]
-    fn accepts(&self, vr: fmi2ValueReference, ty: BaseType, x: f64, finite: bool) -> bool {
+    fn accepts(&self, vr: fmi2ValueReference, ty: BaseType, x: f64) -> bool {
         match self.0.get(vr as usize) {
-            Some(c) => {
-                // NaN (when accepted) passes the range check, as in the full check.
-                c.base == Some(ty) && (finite || c.accepts_non_finite) && (x.is_nan() || (x >= c.min && x <= c.max))
-            }
+            Some(c) => c.base == Some(ty) && x >= c.lo && x <= c.hi,
             None => false,
         }
     }
@@ -561,8 +588,11 @@ pub unsafe fn fmi2_instantiate<M: Fmi2Model>(
             logger,
             resource_location,
             saved: Vec::new(),
-            inputs: InputChecks::new(M::variables()),
-            real_getters: real_getters(M::variables()),
+            fast: FastPaths {
+                inputs: InputChecks::new(M::variables()),
+                real_getters: real_getters(M::variables()),
+                real_setters: real_setters(M::variables()),
+            },
         });
         Box::into_raw(instance).cast()
     }));
@@ -774,9 +804,9 @@ fn lookup_failed<M>(
     }
 }
 
-/// The common body of the four getters: `fast` gets a value straight from the instance's
-/// by-value-reference table if it can (`None`: ask the variable table), `read` gets the value
-/// of a variable of the right type.
+/// The common body of the four getters: `fast` gives the hot path's getter of a value
+/// reference (`None` for the types without such a table); a value reference without one is
+/// looked up in the variable table, and `read` gets the value of a variable of the right type.
 ///
 /// # Safety
 /// See the [module documentation](self).
@@ -788,7 +818,7 @@ unsafe fn get_values<M: Fmi2Model, T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    fast: impl Fn(&Instance<M>, fmi2ValueReference) -> Option<T>,
+    fast: impl Fn(&FastPaths<M>, fmi2ValueReference) -> Option<fn(&M) -> T>,
     read: impl Fn(&VarType<M>, &M) -> Option<T>,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
@@ -804,8 +834,8 @@ unsafe fn get_values<M: Fmi2Model, T>(
             };
             let table = M::variables();
             for (&r, out) in vrs.iter().zip(values.iter_mut()) {
-                if let Some(x) = fast(inst, r) {
-                    *out = x;
+                if let Some(get) = fast(&inst.fast, r) {
+                    *out = get(&inst.model);
                     continue;
                 }
                 let var = match lookup(&inst.logger, f, table, r, ty) {
@@ -841,10 +871,7 @@ pub unsafe fn fmi2_get_real<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |inst, r| match inst.real_getters.get(r as usize) {
-                Some(Some(get)) => Some(get(&inst.model)),
-                _ => None,
-            },
+            |fast, r| fast.real_getters.get(r as usize).copied().flatten(),
             |ty, m| match ty {
                 VarType::Real(r) => Some((r.get)(m)),
                 _ => None,
@@ -944,10 +971,10 @@ pub unsafe fn fmi2_get_string<M: Fmi2Model>(
 ///
 /// The hot path: an input, set in a state that allows inputs, whose value passes the
 /// instance's [`InputChecks`] is accepted at once. `valid` gives the value as `f64` for the
-/// range check and whether it is finite (`None`: always take the full check, e.g. a NULL or
-/// non-UTF-8 string). Anything else takes the full check ([`validate`]: value reference,
+/// interval check (`None`: always take the full check, e.g. a NULL or non-UTF-8 string). Anything else takes the full check ([`validate`]: value reference,
 /// permission by causality, variability and initial, then `check` with its message).
-/// `apply` calls the setter.
+/// The setters then run: the one `fast_set` gives by value reference (`None` for the types
+/// without such a table), else `apply` calls the variable table's.
 ///
 /// # Safety
 /// See the [module documentation](self).
@@ -960,7 +987,8 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    valid: impl Fn(T) -> Option<(f64, bool)>,
+    valid: impl Fn(T) -> Option<f64>,
+    fast_set: impl Fn(&FastPaths<M>, fmi2ValueReference) -> Option<Setter<M, T>>,
     check: impl Fn(&VarType<M>, T) -> Result<(), String>,
     apply: impl Fn(&VarType<M>, &mut M, T) -> Result<(), String>,
 ) -> fmi2Status {
@@ -980,7 +1008,7 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
             let inputs_settable = state.accepts_inputs();
             for (&r, &x) in vrs.iter().zip(values) {
                 let fast = match valid(x) {
-                    Some((v, finite)) => inputs_settable && inst.inputs.accepts(r, ty, v, finite),
+                    Some(v) => inputs_settable && inst.fast.inputs.accepts(r, ty, v),
                     None => false,
                 };
                 if !fast {
@@ -991,11 +1019,15 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
                 }
             }
             for (&r, &x) in vrs.iter().zip(values) {
-                let Some(var) = find(table, r) else {
-                    return fmi2Status::Error;
+                let result = match fast_set(&inst.fast, r) {
+                    Some(set) => set(&mut inst.model, x),
+                    None => match find(table, r) {
+                        Some(var) => apply(&var.ty, &mut inst.model, x),
+                        None => return fmi2Status::Error,
+                    },
                 };
-                if let Err(why) = apply(&var.ty, &mut inst.model, x) {
-                    return fail(&inst.logger, f, format_args!("{:?} (vr {r}): {why}", var.name));
+                if let Err(why) = result {
+                    return set_failed(&inst.logger, f, table, r, &why);
                 }
             }
             fmi2Status::OK
@@ -1037,6 +1069,20 @@ fn validate<M>(
     check(var).map_err(|why| fail(logger, f, format_args!("{:?} (vr {r}): {why}", var.name)))
 }
 
+/// Logs that the model's setter refused the value of `r` and returns `fmi2Error`.
+#[cold]
+#[inline(never)]
+fn set_failed<M>(
+    logger: &Logger,
+    f: Function,
+    table: &[ScalarVariable<M>],
+    r: fmi2ValueReference,
+    why: &str,
+) -> fmi2Status {
+    let name = find(table, r).map_or("?", |v| v.name);
+    fail(logger, f, format_args!("{name:?} (vr {r}): {why}"))
+}
+
 /// `fmi2SetReal`: rejects NaN/±inf and values outside `[min, max]`.
 ///
 /// # Safety
@@ -1056,7 +1102,8 @@ pub unsafe fn fmi2_set_real<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |x| Some((x, x.is_finite())),
+            Some,
+            |fast, r| fast.real_setters.get(r as usize).copied().flatten(),
             |ty, x| match ty {
                 VarType::Real(r) => {
                     if !x.is_finite() && !r.accepts_non_finite {
@@ -1096,7 +1143,8 @@ pub unsafe fn fmi2_set_integer<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |x| Some((f64::from(x), true)),
+            |x| Some(f64::from(x)),
+            |_, _| None,
             |ty, x| match ty {
                 VarType::Integer(i) => {
                     if i.min.is_some_and(|lo| x < lo) || i.max.is_some_and(|hi| x > hi) {
@@ -1134,7 +1182,8 @@ pub unsafe fn fmi2_set_boolean<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |_| Some((0.0, true)),
+            |_| Some(0.0),
+            |_, _| None,
             |ty, _| match ty {
                 VarType::Boolean(_) => Ok(()),
                 _ => Err("not a Boolean variable".to_owned()),
@@ -1168,7 +1217,8 @@ pub unsafe fn fmi2_set_string<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |x| matches!(opt_str(x), Some(Ok(_))).then_some((0.0, true)),
+            |x| matches!(opt_str(x), Some(Ok(_))).then_some(0.0),
+            |_, _| None,
             |ty, x| match ty {
                 VarType::String(_) => match opt_str(x) {
                     None => Err("the string is NULL".to_owned()),

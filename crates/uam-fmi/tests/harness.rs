@@ -467,6 +467,8 @@ fn fast_paths_agree_with_the_variable_table() {
         2.0 + 1e-12,
         1e300,
         -1e300,
+        f64::MAX,
+        f64::MIN,
         f64::NAN,
         f64::INFINITY,
         f64::NEG_INFINITY,

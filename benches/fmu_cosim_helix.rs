@@ -27,11 +27,12 @@ fn spec() -> RunSpec {
     RunSpec::new(ScenarioKind::Helix, Config::UamAdaptive)
 }
 
-/// One co-simulation of `rows` rows, reading every CSV column at each row.
+/// One co-simulation of `rows` rows, reading every CSV column at each row (grouped by FMU
+/// and type, as the native runner keeps a `Record` and not CSV order).
 fn fmu_run(spec: &RunSpec, columns: &Columns, rows: usize) -> f64 {
     let mut sim = cosim(spec, "bench");
     let mut row = vec![0.0; columns.names.len()];
-    common::run(&mut sim, rows, |s| columns.read_into(s, &mut row));
+    common::run(&mut sim, rows, |s| columns.read_grouped(s, &mut row));
     row[1]
 }
 

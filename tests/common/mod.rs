@@ -330,28 +330,31 @@ impl Columns {
         Columns { names, time, groups }
     }
 
-    /// One row at the current communication point.
+    /// One row at the current communication point, in the order of `names`.
     pub fn read(&self, sim: &mut CoSim) -> Vec<f64> {
+        let mut grouped = vec![0.0; self.names.len()];
+        self.read_grouped(sim, &mut grouped);
         let mut row = vec![0.0; self.names.len()];
-        self.read_into(sim, &mut row);
+        let columns = self.time.iter().chain(self.groups.iter().flat_map(|g| g.3.iter()));
+        for (&c, v) in columns.zip(grouped) {
+            row[c] = v;
+        }
         row
     }
 
-    /// [`Columns::read`] into `row` (one value per name), without allocating.
-    pub fn read_into(&self, sim: &mut CoSim, row: &mut [f64]) {
-        for &j in &self.time {
-            row[j] = sim.time();
-        }
-        let mut x = [0.0; 256];
-        for (is_ctrl, kind, vrs, cols) in &self.groups {
+    /// Every column at the current communication point into `row`, grouped as read (the
+    /// time columns, then each group's values in the order of its value references): one
+    /// `fmi2Get*` per group, straight into `row`, without allocating or reordering — what
+    /// recording a row costs a master (the native runner keeps a `Record`, not CSV order);
+    /// [`Columns::read`] gives the order of `names`.
+    pub fn read_grouped(&self, sim: &mut CoSim, row: &mut [f64]) {
+        let (times, mut rest) = row.split_at_mut(self.time.len());
+        times.fill(sim.time());
+        for (is_ctrl, kind, vrs, _) in &self.groups {
             let slave = if *is_ctrl { &mut sim.ctrl } else { &mut sim.plant };
-            for (vrs, cols) in vrs.chunks(x.len()).zip(cols.chunks(x.len())) {
-                let x = &mut x[..vrs.len()];
-                ok(slave.get_as_f64(*kind, vrs, x));
-                for (c, v) in cols.iter().zip(x.iter()) {
-                    row[*c] = *v;
-                }
-            }
+            let (values, r) = rest.split_at_mut(vrs.len());
+            ok(slave.get_as_f64(*kind, vrs, values));
+            rest = r;
         }
     }
 }

@@ -18,9 +18,10 @@
 //! * **Hot path**: `fmi2Instantiate` derives small tables indexed by value reference from the
 //!   variable table (`FastPaths`: the input checks of `fmi2Set*` — base type and one
 //!   interval — and the getters and setters of the Real variables), so that setting an input
-//!   or reading a Real costs a bounds check, a few comparisons and the model's function; everything these tables do not cover (parameters, start values, unknown or
-//!   wrongly typed value references, refused values) takes the full check against the
-//!   variable table, which logs why. `tests/harness.rs` checks that both paths agree.
+//!   or reading a Real costs a bounds check, a few comparisons and the model's function;
+//!   everything these tables do not cover (parameters, start values, unknown or wrongly typed
+//!   value references, refused values) takes the full check against the variable table,
+//!   which logs why. `tests/harness.rs` checks that both paths agree.
 //!
 //! The get/set/do-step paths allocate nothing of their own (only when a message is logged).
 //!
@@ -971,8 +972,9 @@ pub unsafe fn fmi2_get_string<M: Fmi2Model>(
 ///
 /// The hot path: an input, set in a state that allows inputs, whose value passes the
 /// instance's [`InputChecks`] is accepted at once. `valid` gives the value as `f64` for the
-/// interval check (`None`: always take the full check, e.g. a NULL or non-UTF-8 string). Anything else takes the full check ([`validate`]: value reference,
-/// permission by causality, variability and initial, then `check` with its message).
+/// interval check (`None`: always take the full check, e.g. a NULL or non-UTF-8 string).
+/// Anything else takes the full check ([`validate`]: value reference, permission by
+/// causality, variability and initial, then `check` with its message).
 /// The setters then run: the one `fast_set` gives by value reference (`None` for the types
 /// without such a table), else `apply` calls the variable table's.
 ///

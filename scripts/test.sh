@@ -12,43 +12,61 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scripts/setup-test-env.sh
+# Each part is timed; the times are printed at the end (also when a part fails), so that the
+# CI log shows where the run's minutes go.
+times=()
+part() { # part NAME COMMAND...: runs COMMAND and records how long it took
+    local name="$1" t0 rc=0
+    shift
+    t0=$(date +%s)
+    "$@" || rc=$?
+    times+=("$(printf '%6d s  %s%s' $(($(date +%s) - t0)) "$name" "$([ $rc -eq 0 ] || echo " (failed, rc $rc)")")")
+    return $rc
+}
+report_times() {
+    echo "test.sh: time per part"
+    printf '%s\n' "${times[@]}"
+}
+trap report_times EXIT
+
+part "setup-test-env.sh" scripts/setup-test-env.sh
 # The controller core builds without std (no_std + libm).
-cargo build --release -p uam-core --no-default-features
+part "no_std core build" cargo build --release -p uam-core --no-default-features
 # Every Rust test: plant physics, controller, closed loop and acceptance, FMI
 # harness, FMU co-simulation through the `fmi` crate (including `uam run --via fmu`
 # == native, bit for bit), C API with C/C++ hosts.
-cargo test --workspace --release
+part "cargo test --workspace --release" cargo test --workspace --release
 # The C library's release hygiene on a real install (release-debug build, stripped library,
 # SONAME and symlinks, debug info found by gdb), and the bare-metal build on an emulated
 # Cortex-M4F (golden trace bit for bit, code size, stack, instructions per step).
-scripts/capi_release_checks.sh
-scripts/cortexm_checks.sh
+part capi_release_checks.sh scripts/capi_release_checks.sh
+part cortexm_checks.sh scripts/cortexm_checks.sh
 # Outside Rust: fmpy/fmutool validation, exported symbols, zip layout, the fmpy
 # co-simulation against the native run.
-scripts/fmu_checks.sh
+part fmu_checks.sh scripts/fmu_checks.sh
 # The closed loop as a system in other engines: UamScenario.fmu, the SSP file in
 # fmpy and libcosim, the fmucontainer FMU (issue 6).
-scripts/ssp_checks.sh
+part ssp_checks.sh scripts/ssp_checks.sh
 # Campaigns on a real local Ray cluster (head + a worker node) == the local `uam sweep`.
-scripts/ray_checks.sh
+part ray_checks.sh scripts/ray_checks.sh
 # The FMUs' win64 and aarch64 binaries: cross-built, exported symbols, sizes, and a C
 # master flying the helix under wine64 and qemu-aarch64 bit-identically (issue 13).
-scripts/platform_checks.sh
+part platform_checks.sh scripts/platform_checks.sh
 # Reliability (issue 14): every cargo-fuzz target for a short while (the campaign is
 # `scripts/fuzz.sh --record 1800`; here the targets must build and survive their corpus and
 # 30 s of new inputs), Miri over the FMI harness and C-ABI tests (the fuzz replays under Miri
 # are `scripts/miri_checks.sh --full`), and the Rust side of the C library and the FMI
 # harness under AddressSanitizer (the C/C++ hosts under ASan + UBSan run in
 # `cargo test` above).
-scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-30}"
+part fuzz.sh scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-30}"
 # Miri interprets on one core while the ASan build uses the other: run them side by side.
-mkdir -p target
-scripts/miri_checks.sh >target/miri_checks.log 2>&1 &
-miri=$!
-asan_rc=0
-scripts/sanitizer_checks.sh || asan_rc=$?
-miri_rc=0
-wait "$miri" || miri_rc=$?
-cat target/miri_checks.log
-[ "$asan_rc" -eq 0 ] && [ "$miri_rc" -eq 0 ]
+asan_and_miri() {
+    mkdir -p target
+    scripts/miri_checks.sh >target/miri_checks.log 2>&1 &
+    local miri=$! asan_rc=0 miri_rc=0
+    scripts/sanitizer_checks.sh || asan_rc=$?
+    wait "$miri" || miri_rc=$?
+    cat target/miri_checks.log
+    [ "$asan_rc" -eq 0 ] && [ "$miri_rc" -eq 0 ]
+}
+part "sanitizer_checks.sh | miri_checks.sh" asan_and_miri

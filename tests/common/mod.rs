@@ -343,7 +343,7 @@ impl Columns {
     }
 
     /// Every column at the current communication point into `row`, grouped as read (the
-    /// time columns, then each group's values in the order of its value references): one
+    /// time columns, then each group's values in the order of its columns): one
     /// `fmi2Get*` per group, straight into `row`, without allocating or reordering — what
     /// recording a row costs a master (the native runner keeps a `Record`, not CSV order);
     /// [`Columns::read`] gives the order of `names`.

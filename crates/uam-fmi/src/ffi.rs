@@ -44,7 +44,7 @@ use serde::{Deserialize, Serialize};
 use crate::logging::Logger;
 use crate::state_machine::{Function, State};
 use crate::types::*;
-use crate::variables::{find, is_sorted_by_vr, BaseType, ScalarVariable, VarType};
+use crate::variables::{find, is_sorted_by_vr, BaseType, RealVar, ScalarVariable, VarType};
 use crate::{Fmi2Model, StepError, StepOutcome};
 
 /// Relative tolerance for comparing `currentCommunicationPoint` with the instance's time.
@@ -164,29 +164,17 @@ fn by_vr_len<M>(table: &[ScalarVariable<M>]) -> usize {
         .unwrap_or(0)
 }
 
-/// The getters of `table`'s Real variables indexed by value reference (`None` elsewhere), so
-/// that `fmi2GetReal` finds a value's getter with one bounds check; value references beyond
-/// [`MAX_BY_VR`] take the table lookup.
-fn real_getters<M>(table: &[ScalarVariable<M>]) -> RealGetters<M> {
-    let mut getters = vec![None; by_vr_len(table)];
+/// `pick` of each of `table`'s Real variables, indexed by value reference (`None` elsewhere
+/// and where `pick` gives `None`), so that a hot path finds it with one bounds check; value
+/// references beyond [`MAX_BY_VR`] take the table lookup.
+fn real_by_vr<M, F: Copy>(table: &[ScalarVariable<M>], pick: impl Fn(&RealVar<M>) -> Option<F>) -> Box<[Option<F>]> {
+    let mut by_vr = vec![None; by_vr_len(table)];
     for v in table {
-        if let (Some(g), VarType::Real(r)) = (getters.get_mut(v.value_reference as usize), &v.ty) {
-            *g = Some(r.get);
+        if let (Some(slot), VarType::Real(r)) = (by_vr.get_mut(v.value_reference as usize), &v.ty) {
+            *slot = pick(r);
         }
     }
-    getters.into_boxed_slice()
-}
-
-/// The setters of `table`'s Real variables indexed by value reference (`None` elsewhere and
-/// for read-only ones), like [`real_getters`].
-fn real_setters<M>(table: &[ScalarVariable<M>]) -> RealSetters<M> {
-    let mut setters = vec![None; by_vr_len(table)];
-    for v in table {
-        if let (Some(s), VarType::Real(r)) = (setters.get_mut(v.value_reference as usize), &v.ty) {
-            *s = r.set;
-        }
-    }
-    setters.into_boxed_slice()
+    by_vr.into_boxed_slice()
 }
 
 /// What `fmi2Set*` checks for an input, by value reference, derived once per instance from
@@ -591,8 +579,8 @@ pub unsafe fn fmi2_instantiate<M: Fmi2Model>(
             saved: Vec::new(),
             fast: FastPaths {
                 inputs: InputChecks::new(M::variables()),
-                real_getters: real_getters(M::variables()),
-                real_setters: real_setters(M::variables()),
+                real_getters: real_by_vr(M::variables(), |r| Some(r.get)),
+                real_setters: real_by_vr(M::variables(), |r| r.set),
             },
         });
         Box::into_raw(instance).cast()

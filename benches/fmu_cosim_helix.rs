@@ -10,7 +10,9 @@
 //! the co-simulation of its first `UAM_BENCH_ROWS` rows (default: all), e.g. under
 //! `valgrind --tool=callgrind`, whose instruction counts do not move with the machine's load.
 //! The per-row cost of the co-simulation is the difference of the fmu counts for all rows and
-//! for one row, divided by the rows in between.
+//! for one row, divided by the rows in between. With `UAM_BENCH_ONCE=paired` it alternates
+//! native and FMU runs (`UAM_BENCH_PAIRS`, default 30) and prints the fastest and the median
+//! wall-clock time of each: a load on the machine slows both members of a pair alike.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -53,6 +55,43 @@ fn helix(c: &mut Criterion) {
 
 criterion_group!(benches, helix);
 
+/// `UAM_BENCH_ONCE=paired`: native and FMU runs alternated `UAM_BENCH_PAIRS` times (default
+/// 30); prints the fastest and the median wall-clock time of each and their ratios.
+fn paired() {
+    let spec = spec();
+    let native = run(&spec).expect("native run");
+    let rows = native.records.len();
+    let columns = Columns::csv(&native.records[0], &cosim(&spec, "bench-columns"));
+    let pairs: usize = std::env::var("UAM_BENCH_PAIRS").map_or(30, |n| n.parse().expect("UAM_BENCH_PAIRS"));
+    let (mut tn, mut tf) = (Vec::new(), Vec::new());
+    for _ in 0..pairs {
+        let t = std::time::Instant::now();
+        black_box(run(&spec).unwrap().records.len());
+        tn.push(t.elapsed().as_secs_f64());
+        let t = std::time::Instant::now();
+        black_box(fmu_run(&spec, &columns, rows));
+        tf.push(t.elapsed().as_secs_f64());
+    }
+    for v in [&mut tn, &mut tf] {
+        v.sort_by(f64::total_cmp);
+    }
+    let (min_n, min_f, med_n, med_f) = (tn[0], tf[0], tn[pairs / 2], tf[pairs / 2]);
+    println!("| statistic | native (ms) | FMUs (ms) | FMUs / native |");
+    println!("|---|---|---|---|");
+    println!(
+        "| fastest of {pairs} | {:.1} | {:.1} | {:.3} |",
+        min_n * 1e3,
+        min_f * 1e3,
+        min_f / min_n
+    );
+    println!(
+        "| median of {pairs} | {:.1} | {:.1} | {:.3} |",
+        med_n * 1e3,
+        med_f * 1e3,
+        med_f / med_n
+    );
+}
+
 fn main() {
     match std::env::var("UAM_BENCH_ONCE").as_deref() {
         Ok(which @ ("native" | "fmu")) => {
@@ -68,7 +107,8 @@ fn main() {
             }
             eprintln!("{which}: {rows} rows");
         }
-        Ok(other) => panic!("UAM_BENCH_ONCE={other}: native or fmu"),
+        Ok("paired") => paired(),
+        Ok(other) => panic!("UAM_BENCH_ONCE={other}: native, fmu or paired"),
         Err(_) => {
             benches();
             Criterion::default().configure_from_args().final_summary();

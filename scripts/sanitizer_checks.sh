@@ -11,6 +11,9 @@
 #
 #   scripts/sanitizer_checks.sh     (needs the nightly toolchain with rust-src)
 #
+# Part of `scripts/test.sh --full`, not of the test command (CI): 14 CPU-minutes, mostly the
+# instrumented build, for tests that Miri runs in CI too (README, Reliability).
+#
 # Builds in target/asan (std from source: a few minutes the first time).
 set -euo pipefail
 cd "$(dirname "$0")/.."

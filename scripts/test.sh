@@ -9,8 +9,23 @@
 # One-time setup:
 # `scripts/setup-test-env.sh` (as root for the system packages); this script
 # runs it too and stops with a clear message if something is missing.
+#
+#   scripts/test.sh           the test command (README, CI)
+#   scripts/test.sh --full    also the long checks kept out of CI's time budget: the Rust side
+#                             under AddressSanitizer with std instrumented
+#                             (scripts/sanitizer_checks.sh), Miri over the fuzz replays
+#                             (scripts/miri_checks.sh --full) and every fuzz target for 60 s
 set -euo pipefail
 cd "$(dirname "$0")/.."
+full=0
+case "${1:-}" in
+"") ;;
+--full) full=1 ;;
+*)
+    echo "usage: scripts/test.sh [--full]" >&2
+    exit 2
+    ;;
+esac
 
 # Each part is timed; the times are printed at the end (also when a part fails), so that the
 # CI log shows where the run's minutes go.
@@ -23,13 +38,28 @@ part() { # part NAME COMMAND...: runs COMMAND and records how long it took
     times+=("$(printf '%6d s  %s%s' $(($(date +%s) - t0)) "$name" "$([ $rc -eq 0 ] || echo " (failed, rc $rc)")")")
     return $rc
 }
+miri_pid=
 report_times() {
+    # A part failed before the background Miri run was waited for: stop it (its own group).
+    if [ -n "$miri_pid" ] && kill -0 "$miri_pid" 2>/dev/null; then
+        kill -TERM -- -"$miri_pid" 2>/dev/null || true
+    fi
     echo "test.sh: time per part"
     printf '%s\n' "${times[@]}"
 }
 trap report_times EXIT
 
 part "setup-test-env.sh" scripts/setup-test-env.sh
+# Miri (reliability, issue 14) interprets on one core for about 20 minutes: it starts now, in
+# the background at a lower priority, and soaks up the core that the parts below leave idle
+# (test binaries, Python, qemu and wine runs are mostly single-threaded). Its log is printed
+# and its result checked at the end.
+mkdir -p target
+miri_args=()
+[ $full -eq 0 ] || miri_args=(--full)
+setsid scripts/miri_checks.sh "${miri_args[@]}" >target/miri_checks.log 2>&1 &
+miri_pid=$!
+miri_t0=$(date +%s)
 # The controller core builds without std (no_std + libm).
 part "no_std core build" cargo build --release -p uam-core --no-default-features
 # Every Rust test: plant physics, controller, closed loop and acceptance, FMI
@@ -54,19 +84,23 @@ part ray_checks.sh scripts/ray_checks.sh
 part platform_checks.sh scripts/platform_checks.sh
 # Reliability (issue 14): every cargo-fuzz target for a short while (the campaign is
 # `scripts/fuzz.sh --record 1800`; here the targets must build and survive their corpus and
-# 30 s of new inputs), Miri over the FMI harness and C-ABI tests (the fuzz replays under Miri
-# are `scripts/miri_checks.sh --full`), and the Rust side of the C library and the FMI
-# harness under AddressSanitizer (the C/C++ hosts under ASan + UBSan run in
-# `cargo test` above).
-part fuzz.sh scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-30}"
-# Miri interprets on one core while the ASan build uses the other: run them side by side.
-asan_and_miri() {
-    mkdir -p target
-    scripts/miri_checks.sh >target/miri_checks.log 2>&1 &
-    local miri=$! asan_rc=0 miri_rc=0
-    scripts/sanitizer_checks.sh || asan_rc=$?
-    wait "$miri" || miri_rc=$?
+# 30 s of new inputs; their builds are ASan builds, so this runs the FMI harness on the three
+# FMUs and the C library under AddressSanitizer on every seed and reproducer).
+part fuzz.sh scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-$([ $full -eq 0 ] && echo 30 || echo 60)}"
+# The Rust-side ASan run over the unit and boundary tests of the C ABI and the FMI harness
+# (std rebuilt instrumented: 14 CPU-minutes, mostly the build) is `--full` only: Miri runs the
+# same tests and reports every error class ASan would on them (out-of-bounds, use after
+# free, double free, leaks) and UB that ASan cannot see, and CI keeps ASan on the fuzz
+# targets above and on the C/C++ hosts (cargo test).
+[ $full -eq 0 ] || part sanitizer_checks.sh scripts/sanitizer_checks.sh
+# Miri over the FMI harness and the C-ABI tests (the fuzz replays with --full), started at
+# the top; "time" below is how long the run waited for it after the other parts.
+miri_wait() {
+    local rc=0
+    wait "$miri_pid" || rc=$?
+    miri_pid=
     cat target/miri_checks.log
-    [ "$asan_rc" -eq 0 ] && [ "$miri_rc" -eq 0 ]
+    echo "test.sh: miri_checks.sh took $(($(date +%s) - miri_t0)) s in the background"
+    return $rc
 }
-part "sanitizer_checks.sh | miri_checks.sh" asan_and_miri
+part "miri_checks.sh (waiting for it)" miri_wait

@@ -57,8 +57,13 @@ part "setup-test-env.sh" scripts/setup-test-env.sh
 mkdir -p target
 miri_args=()
 [ $full -eq 0 ] || miri_args=(--full)
-setsid scripts/miri_checks.sh "${miri_args[@]}" >target/miri_checks.log 2>&1 &
+# Its own process group (job control on for the launch), so that it can be stopped as a whole;
+# not its own session (`setsid`), whose scheduler autogroup would make the lower priority
+# count for nothing against the other parts.
+set -m
+scripts/miri_checks.sh "${miri_args[@]}" >target/miri_checks.log 2>&1 &
 miri_pid=$!
+set +m
 miri_t0=$(date +%s)
 # The controller core builds without std (no_std + libm).
 part "no_std core build" cargo build --release -p uam-core --no-default-features

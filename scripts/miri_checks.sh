@@ -10,7 +10,10 @@
 #   scripts/miri_checks.sh --full   also the fuzz replays on the three real FMUs (469 s
 #                                   more on one core in the last run: Miri interprets the plant's trim and
 #                                   multibody steps), for the README's figures
-# Each group is bounded by MIRI_TIMEOUT seconds (default 1500).
+# Miri interprets on one core per process: the tests are built first (one cargo at a time),
+# then run as shards, MIRI_JOBS (default: the number of cores) side by side; `tests/abi.rs`
+# is split in two by test name (its longest tests alone take ≈ 5 min). Each shard is bounded
+# by MIRI_TIMEOUT seconds (default 1500).
 #
 # Float non-determinism is off (-Zmiri-deterministic-floats: the tests compare runs bit for
 # bit, and Miri otherwise perturbs sin/cos/exp by a few ulp on each call). Isolation is off (the harness test writes a model description; the replays read
@@ -20,30 +23,80 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export MIRIFLAGS="${MIRIFLAGS:--Zmiri-disable-isolation -Zmiri-deterministic-floats}"
 budget=${MIRI_TIMEOUT:-1500}
+jobs=${MIRI_JOBS:-$(nproc)}
 checks_name=miri_checks
 source scripts/lib.sh
 
-group() {
-    local name="$1" log rc=0 start
-    shift
-    log=$(mktemp)
-    start=$(date +%s)
-    timeout "$budget" nice -n "${MIRI_NICE:-10}" cargo +"${UAM_NIGHTLY:-nightly}" miri test "$@" >"$log" 2>&1 || rc=$?
-    local tests
-    tests=$(awk '/^test result:/ { for (i = 2; i <= NF; i++) if ($i == "passed;") s += $(i - 1) } END { print s + 0 }' "$log")
-    if [ $rc -eq 0 ] && ! grep -q 'Undefined Behavior' "$log"; then
-        ok "$name: $tests tests under Miri, no UB ($(($(date +%s) - start)) s)"
-    else
-        bad "$name (rc $rc, $(($(date +%s) - start)) s):"
-        grep -E 'error|Undefined|panicked|FAILED|failures' "$log" | head -20
-    fi
-    rm -f "$log"
-}
+fmi=(-p uam-fmi)
+capi=(-p uam-capi --features uam-core/soft-floats)
+fuzz=(-p uam-fuzz --no-default-features --features uam-core/soft-floats)
+# The longest tests of tests/abi.rs (libtest ORs the names), and the rest with --skip.
+abi_long=(measured_dt_reaches_step_dt the_vehicle_reaches_g_ini_trim_limits_and_the_model_law
+    implausible_samples_are_held_and_the_limits_are_the_params init_in_caller_storage
+    reset_twice_and_replay_is_identical)
+abi_rest=()
+for t in "${abi_long[@]}"; do abi_rest+=(--skip "$t"); done
 
-group "uam-fmi lib + tests/harness.rs" -p uam-fmi
-group "uam-capi lib + tests/abi.rs" -p uam-capi --features uam-core/soft-floats --lib --test abi
-if [ "${1:-}" = "--full" ]; then
-    group "uam-fuzz replays (seeds, reproducers)" -p uam-fuzz --no-default-features --features uam-core/soft-floats --test regressions
+# Shards: a name, then the arguments of `cargo miri test`.
+shards=(
+    "uam-capi tests/abi.rs, longest tests|${capi[*]} --test abi -- ${abi_long[*]}"
+    "uam-capi tests/abi.rs, the others|${capi[*]} --test abi -- ${abi_rest[*]}"
+    "uam-fmi lib + tests/harness.rs|${fmi[*]}"
+    "uam-capi lib|${capi[*]} --lib"
+)
+[ "${1:-}" != "--full" ] || shards+=("uam-fuzz replays (seeds, reproducers)|${fuzz[*]} --test regressions")
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+start=$(date +%s)
+miri() { timeout "$budget" nice -n "${MIRI_NICE:-10}" cargo +"${UAM_NIGHTLY:-nightly}" miri test "$@"; }
+# Build every shard's tests first: cargo builds one at a time anyway (the target directory's
+# lock), and the shards then run without waiting on it.
+build_rc=0
+miri --no-run "${fmi[@]}" >"$out/build.log" 2>&1 || build_rc=$?
+[ $build_rc -ne 0 ] || miri --no-run "${capi[@]}" --lib --test abi >>"$out/build.log" 2>&1 || build_rc=$?
+if [ "${1:-}" = "--full" ] && [ $build_rc -eq 0 ]; then
+    miri --no-run "${fuzz[@]}" --test regressions >>"$out/build.log" 2>&1 || build_rc=$?
 fi
+if [ $build_rc -ne 0 ]; then
+    bad "building the tests under Miri (rc $build_rc):"
+    grep -E '^error|warning: unused' "$out/build.log" | head -20
+    echo "$checks_name: $passed passed, $failed failed"
+    exit 1
+fi
+echo "miri_checks: built in $(($(date +%s) - start)) s; ${#shards[@]} shards, $jobs at a time"
+
+# One shard: its log, then a status line "rc seconds tests" in $out/<i>.status.
+run_shard() {
+    local i="$1" args="$2" t0 rc=0
+    t0=$(date +%s)
+    # shellcheck disable=SC2086 # the arguments are words without spaces
+    miri $args >"$out/$i.log" 2>&1 || rc=$?
+    local tests
+    tests=$(awk '/^test result:/ { for (i = 2; i <= NF; i++) if ($i == "passed;") s += $(i - 1) } END { print s + 0 }' "$out/$i.log")
+    echo "$rc $(($(date +%s) - t0)) $tests" >"$out/$i.status"
+}
+running=0
+for i in "${!shards[@]}"; do
+    if [ $running -ge "$jobs" ]; then
+        wait -n || true
+        running=$((running - 1))
+    fi
+    run_shard "$i" "${shards[$i]#*|}" &
+    running=$((running + 1))
+done
+wait || true
+
+for i in "${!shards[@]}"; do
+    name="${shards[$i]%%|*}"
+    read -r rc secs tests <"$out/$i.status" || { rc=1 secs=? tests=0; }
+    if [ "$rc" -eq 0 ] && [ "$tests" -gt 0 ] && ! grep -q 'Undefined Behavior' "$out/$i.log"; then
+        ok "$name: $tests tests under Miri, no UB ($secs s)"
+    else
+        bad "$name (rc $rc, $secs s):"
+        grep -E 'error|Undefined|panicked|FAILED|failures' "$out/$i.log" | head -20
+    fi
+done
+echo "miri_checks: $(($(date +%s) - start)) s in all"
 echo "$checks_name: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -38,33 +38,13 @@ part() { # part NAME COMMAND...: runs COMMAND and records how long it took
     times+=("$(printf '%6d s  %s%s' $(($(date +%s) - t0)) "$name" "$([ $rc -eq 0 ] || echo " (failed, rc $rc)")")")
     return $rc
 }
-miri_pid=
 report_times() {
-    # A part failed before the background Miri run was waited for: stop it (its own group).
-    if [ -n "$miri_pid" ] && kill -0 "$miri_pid" 2>/dev/null; then
-        kill -TERM -- -"$miri_pid" 2>/dev/null || true
-    fi
     echo "test.sh: time per part"
     printf '%s\n' "${times[@]}"
 }
 trap report_times EXIT
 
 part "setup-test-env.sh" scripts/setup-test-env.sh
-# Miri (reliability, issue 14) interprets on one core for about 20 minutes: it starts now, in
-# the background at a lower priority, and soaks up the core that the parts below leave idle
-# (test binaries, Python, qemu and wine runs are mostly single-threaded). Its log is printed
-# and its result checked at the end.
-mkdir -p target
-miri_args=()
-[ $full -eq 0 ] || miri_args=(--full)
-# Its own process group (job control on for the launch), so that it can be stopped as a whole;
-# not its own session (`setsid`), whose scheduler autogroup would make the lower priority
-# count for nothing against the other parts.
-set -m
-scripts/miri_checks.sh "${miri_args[@]}" >target/miri_checks.log 2>&1 &
-miri_pid=$!
-set +m
-miri_t0=$(date +%s)
 # The controller core builds without std (no_std + libm).
 part "no_std core build" cargo build --release -p uam-core --no-default-features
 # Every Rust test: plant physics, controller, closed loop and acceptance, FMI
@@ -98,14 +78,8 @@ part fuzz.sh scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-$([ $full -eq 0 ] && echo 30 |
 # free, double free, leaks) and UB that ASan cannot see, and CI keeps ASan on the fuzz
 # targets above and on the C/C++ hosts (cargo test).
 [ $full -eq 0 ] || part sanitizer_checks.sh scripts/sanitizer_checks.sh
-# Miri over the FMI harness and the C-ABI tests (the fuzz replays with --full), started at
-# the top; "time" below is how long the run waited for it after the other parts.
-miri_wait() {
-    local rc=0
-    wait "$miri_pid" || rc=$?
-    miri_pid=
-    cat target/miri_checks.log
-    echo "test.sh: miri_checks.sh took $(($(date +%s) - miri_t0)) s in the background"
-    return $rc
-}
-part "miri_checks.sh (waiting for it)" miri_wait
+# Miri over the FMI harness and the C-ABI tests (with --full also the fuzz replays), in shards
+# on every core.
+miri_args=()
+[ $full -eq 0 ] || miri_args=(--full)
+part miri_checks.sh scripts/miri_checks.sh "${miri_args[@]}"

@@ -38,11 +38,16 @@ fn fmu_run(spec: &RunSpec, columns: &Columns, rows: usize) -> f64 {
     row[1]
 }
 
-fn helix(c: &mut Criterion) {
+/// The run, its number of rows, and the CSV columns the FMU runs read (from one native run).
+fn setup() -> (RunSpec, usize, Columns) {
     let spec = spec();
     let native = run(&spec).expect("native run");
-    let rows = native.records.len();
     let columns = Columns::csv(&native.records[0], &cosim(&spec, "bench-columns"));
+    (spec, native.records.len(), columns)
+}
+
+fn helix(c: &mut Criterion) {
+    let (spec, rows, columns) = setup();
 
     let mut g = c.benchmark_group("fmu_cosim_helix");
     g.sample_size(10)
@@ -58,11 +63,9 @@ criterion_group!(benches, helix);
 /// `UAM_BENCH_ONCE=paired`: native and FMU runs alternated `UAM_BENCH_PAIRS` times (default
 /// 30); prints the fastest and the median wall-clock time of each and their ratios.
 fn paired() {
-    let spec = spec();
-    let native = run(&spec).expect("native run");
-    let rows = native.records.len();
-    let columns = Columns::csv(&native.records[0], &cosim(&spec, "bench-columns"));
+    let (spec, rows, columns) = setup();
     let pairs: usize = std::env::var("UAM_BENCH_PAIRS").map_or(30, |n| n.parse().expect("UAM_BENCH_PAIRS"));
+    assert!(pairs > 0, "UAM_BENCH_PAIRS must be at least 1");
     let (mut tn, mut tf) = (Vec::new(), Vec::new());
     for _ in 0..pairs {
         let t = std::time::Instant::now();

@@ -26,6 +26,8 @@ budget=${MIRI_TIMEOUT:-1500}
 jobs=${MIRI_JOBS:-$(nproc)}
 checks_name=miri_checks
 source scripts/lib.sh
+full=0
+[ "${1:-}" != "--full" ] || full=1
 
 fmi=(-p uam-fmi)
 capi=(-p uam-capi --features uam-core/soft-floats)
@@ -44,7 +46,7 @@ shards=(
     "uam-fmi lib + tests/harness.rs|${fmi[*]}"
     "uam-capi lib|${capi[*]} --lib"
 )
-[ "${1:-}" != "--full" ] || shards+=("uam-fuzz replays (seeds, reproducers)|${fuzz[*]} --test regressions")
+[ $full -eq 0 ] || shards+=("uam-fuzz replays (seeds, reproducers)|${fuzz[*]} --test regressions")
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -55,7 +57,7 @@ miri() { timeout "$budget" nice -n "${MIRI_NICE:-10}" cargo +"${UAM_NIGHTLY:-nig
 build_rc=0
 miri --no-run "${fmi[@]}" >"$out/build.log" 2>&1 || build_rc=$?
 [ $build_rc -ne 0 ] || miri --no-run "${capi[@]}" --lib --test abi >>"$out/build.log" 2>&1 || build_rc=$?
-if [ "${1:-}" = "--full" ] && [ $build_rc -eq 0 ]; then
+if [ $full -eq 1 ] && [ $build_rc -eq 0 ]; then
     miri --no-run "${fuzz[@]}" --test regressions >>"$out/build.log" 2>&1 || build_rc=$?
 fi
 if [ $build_rc -ne 0 ]; then

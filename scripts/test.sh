@@ -17,10 +17,10 @@
 #                             (scripts/miri_checks.sh --full) and every fuzz target for 60 s
 set -euo pipefail
 cd "$(dirname "$0")/.."
-full=0
+full=0 fuzz_seconds=30 miri_args=()
 case "${1:-}" in
 "") ;;
---full) full=1 ;;
+--full) full=1 fuzz_seconds=60 miri_args=(--full) ;;
 *)
     echo "usage: scripts/test.sh [--full]" >&2
     exit 2
@@ -71,7 +71,7 @@ part platform_checks.sh scripts/platform_checks.sh
 # `scripts/fuzz.sh --record 1800`; here the targets must build and survive their corpus and
 # 30 s of new inputs; their builds are ASan builds, so this runs the FMI harness on the three
 # FMUs and the C library under AddressSanitizer on every seed and reproducer).
-part fuzz.sh scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-$([ $full -eq 0 ] && echo 30 || echo 60)}"
+part fuzz.sh scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-$fuzz_seconds}"
 # The Rust-side ASan run over the unit and boundary tests of the C ABI and the FMI harness
 # (std rebuilt instrumented: 14 CPU-minutes, mostly the build) is `--full` only: Miri runs the
 # same tests and reports every error class ASan would on them (out-of-bounds, use after
@@ -80,6 +80,4 @@ part fuzz.sh scripts/fuzz.sh "${UAM_FUZZ_SECONDS:-$([ $full -eq 0 ] && echo 30 |
 [ $full -eq 0 ] || part sanitizer_checks.sh scripts/sanitizer_checks.sh
 # Miri over the FMI harness and the C-ABI tests (with --full also the fuzz replays), in shards
 # on every core.
-miri_args=()
-[ $full -eq 0 ] || miri_args=(--full)
 part miri_checks.sh scripts/miri_checks.sh "${miri_args[@]}"

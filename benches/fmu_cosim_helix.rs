@@ -105,7 +105,19 @@ fn main() {
                 if let Ok(r) = std::env::var("UAM_BENCH_ROWS") {
                     rows = r.parse::<usize>().expect("UAM_BENCH_ROWS").clamp(1, rows);
                 }
-                let columns = Columns::csv(&native.records[0], &cosim(&spec, "bench-columns"));
+                let sim = cosim(&spec, "bench-columns");
+                let columns = Columns::csv(&native.records[0], &sim);
+                let (calls, read, taken) = columns.cost();
+                let (p2c, c2p) = sim.connections();
+                let [real, int, boolean] = read;
+                eprintln!(
+                    "fmu: per row {} columns besides time: {} read by {calls} fmi2Get* ({real} Real, {int} \
+                     Integer, {boolean} Boolean), {taken} taken from the exchange; the exchange reads {} \
+                     connected outputs by 2 fmi2GetReal",
+                    real + int + boolean + taken,
+                    real + int + boolean,
+                    p2c + c2p
+                );
                 black_box(fmu_run(&spec, &columns, rows));
             }
             eprintln!("{which}: {rows} rows");

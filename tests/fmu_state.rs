@@ -39,7 +39,7 @@ fn get_set_and_serialized_states_continue_identically() {
         .set_fmu_state(&p_state)
         .ok()
         .expect("plant fmi2SetFMUstate");
-    sim.k = TEN_S;
+    sim.seek(TEN_S);
     let again = trace(&mut sim, TEN_S, &columns);
     if let Some(d) = compare(&columns.names, &first, &again) {
         panic!("after fmi2SetFMUstate: {d}");
@@ -79,7 +79,7 @@ fn get_set_and_serialized_states_continue_identically() {
         .set_fmu_state(&p)
         .ok()
         .expect("plant set deserialized state");
-    fresh.k = TEN_S;
+    fresh.seek(TEN_S);
     let restored = trace(&mut fresh, TEN_S, &columns);
     if let Some(d) = compare(&columns.names, &first, &restored) {
         panic!("after serialize/free/deserialize: {d}");
@@ -115,7 +115,7 @@ fn a_deserialized_state_overrides_a_different_run_and_the_models_refuse_each_oth
     let c = b.ctrl.inst.deserialize_fmu_state(&c_bytes).unwrap();
     b.plant.inst.set_fmu_state(&p).ok().unwrap();
     b.ctrl.inst.set_fmu_state(&c).ok().unwrap();
-    b.k = 500;
+    b.seek(500);
     let got = trace(&mut b, 500, &columns);
     assert!(compare(&columns.names, &expected, &got).is_none());
 

@@ -267,12 +267,17 @@ pub fn run(sim: &mut CoSim, rows: usize, mut record: impl FnMut(&mut CoSim)) {
 }
 
 /// Where each column comes from, batched per slave and type so that a row costs a few
-/// `fmi2Get*` calls.
+/// `fmi2Get*` calls; a value the master itself moved at this communication point (an input
+/// it set, a connected output it read: [`CoSim::exchanged_at`]) is taken from the master's
+/// buffers instead of being read again.
 pub struct Columns {
     pub names: Vec<String>,
     time: Vec<usize>,
     /// `(controller?, kind)` → (value references, column indices).
     groups: Vec<(bool, Kind, Vec<u32>, Vec<usize>)>,
+    /// `[controller's, plant's]` input buffer of [`CoSim::exchanged`] → (indices in it, column
+    /// indices).
+    exchanged: [(Vec<usize>, Vec<usize>); 2],
 }
 
 impl Columns {
@@ -300,6 +305,7 @@ impl Columns {
     pub fn new(names: Vec<String>, sim: &CoSim) -> Columns {
         let mut time = Vec::new();
         let mut groups: Vec<(bool, Kind, Vec<u32>, Vec<usize>)> = Vec::new();
+        let mut exchanged: [(Vec<usize>, Vec<usize>); 2] = Default::default();
         for (j, n) in names.iter().enumerate() {
             let c = sim.ctrl.vars.get(n).copied();
             let p = sim.plant.vars.get(n).copied();
@@ -319,6 +325,12 @@ impl Columns {
             } else {
                 panic!("column {n} is neither an output nor an input of the FMUs")
             };
+            if let Some((in_plant_buf, i)) = sim.exchanged_at(is_ctrl, v.vr) {
+                let e = &mut exchanged[usize::from(in_plant_buf)];
+                e.0.push(i);
+                e.1.push(j);
+                continue;
+            }
             match groups.iter_mut().find(|g| g.0 == is_ctrl && g.1 == v.kind) {
                 Some(g) => {
                     g.2.push(v.vr);
@@ -327,7 +339,29 @@ impl Columns {
                 None => groups.push((is_ctrl, v.kind, vec![v.vr], vec![j])),
             }
         }
-        Columns { names, time, groups }
+        Columns {
+            names,
+            time,
+            groups,
+            exchanged,
+        }
+    }
+
+    /// Per row: the `fmi2Get*` calls, the values they read as `[Real, Integer, Boolean]`,
+    /// and the values taken from the exchange buffers.
+    pub fn cost(&self) -> (usize, [usize; 3], usize) {
+        let mut calls = 0;
+        let mut read = [0; 3];
+        for (_, kind, vrs, _) in &self.groups {
+            let (k, n) = match kind {
+                Kind::Real => (0, 1),
+                Kind::Integer => (1, vrs.len().div_ceil(16)),
+                _ => (2, vrs.len().div_ceil(16)),
+            };
+            calls += n;
+            read[k] += vrs.len();
+        }
+        (calls, read, self.exchanged.iter().map(|e| e.0.len()).sum())
     }
 
     /// One row at the current communication point, in the order of `names`.
@@ -336,6 +370,7 @@ impl Columns {
         self.read_grouped(sim, &mut grouped);
         let mut row = vec![0.0; self.names.len()];
         let columns = self.time.iter().chain(self.groups.iter().flat_map(|g| g.3.iter()));
+        let columns = columns.chain(self.exchanged.iter().flat_map(|e| e.1.iter()));
         for (&c, v) in columns.zip(grouped) {
             row[c] = v;
         }
@@ -343,8 +378,9 @@ impl Columns {
     }
 
     /// Every column at the current communication point into `row`, grouped as read (the
-    /// time columns, then each group's values in the order of its columns): one
-    /// `fmi2Get*` per group, straight into `row`, without allocating or reordering — what
+    /// time columns, then each group's values in the order of its columns, then the values
+    /// taken from the master's exchange buffers): one `fmi2Get*` per group, straight into
+    /// `row`, without allocating or reordering — what
     /// recording a row costs a master (the native runner keeps a `Record`, not CSV order);
     /// [`Columns::read`] gives the order of `names`.
     pub fn read_grouped(&self, sim: &mut CoSim, row: &mut [f64]) {
@@ -354,6 +390,14 @@ impl Columns {
             let slave = if *is_ctrl { &mut sim.ctrl } else { &mut sim.plant };
             let (values, r) = rest.split_at_mut(vrs.len());
             ok(slave.get_as_f64(*kind, vrs, values));
+            rest = r;
+        }
+        let (ctrl, plant) = sim.exchanged().expect("a row is read after the exchange");
+        for ((at, _), buf) in self.exchanged.iter().zip([ctrl, plant]) {
+            let (values, r) = rest.split_at_mut(at.len());
+            for (v, &i) in values.iter_mut().zip(at) {
+                *v = buf[i];
+            }
             rest = r;
         }
     }

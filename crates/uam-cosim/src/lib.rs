@@ -244,7 +244,7 @@ impl Slave {
     }
 
     /// Reads variables of one kind (Real, Integer or Boolean) into `out` as `f64` (Booleans as
-    /// 0/1), one `fmi2Get*` call for all of them (Integer/Boolean: one per 64 values), without
+    /// 0/1), one `fmi2Get*` call for all of them (Integer/Boolean: one per 16 values), without
     /// allocating.
     pub fn get_as_f64(&mut self, kind: Kind, vrs: &[u32], out: &mut [f64]) -> Result<(), MasterError> {
         let call = || format!("reading value references {vrs:?}");
@@ -263,8 +263,8 @@ impl Slave {
         match kind {
             Kind::Real => self.inst.get_real(vrs, out).map(|_| ()).map_err(self.fail(call)),
             Kind::Integer | Kind::Boolean => {
-                let mut x = [0; 64];
-                for (vrs, out) in vrs.chunks(64).zip(out.chunks_mut(64)) {
+                let mut x = [0; 16];
+                for (vrs, out) in vrs.chunks(16).zip(out.chunks_mut(16)) {
                     let x = &mut x[..vrs.len()];
                     let r = if kind == Kind::Integer {
                         self.inst.get_integer(vrs, x)
@@ -386,8 +386,8 @@ pub struct CoSim {
     /// Communication step = the controller's sample period.
     pub dt: f64,
     /// Next communication point index (`t_k = k·dt`); a master that restores an FMU state
-    /// sets it to the state's point.
-    pub k: usize,
+    /// moves it to the state's point with [`CoSim::seek`].
+    k: usize,
     /// The plant outputs connected to controller inputs.
     p2c: Vec<u32>,
     /// The controller outputs connected to plant inputs.
@@ -408,6 +408,12 @@ pub struct CoSim {
     has_arm: bool,
     /// The scenario at the current communication point (computed once per point).
     sample: Option<(usize, ScenarioSample)>,
+    /// The `payload.attached` last set on both FMUs by [`CoSim::exchange_and_step_controller`]
+    /// (`None`: not yet, or the FMUs' states were replaced): an FMI input holds its value,
+    /// so an unchanged Boolean is not set again.
+    gripper_set: Option<bool>,
+    /// `ctrl_buf` and `plant_buf` hold this communication point's exchange.
+    exchanged: bool,
     plant_rec: Batch,
     ctrl_rec: Batch,
     rec: RecordAt,
@@ -514,6 +520,8 @@ impl CoSim {
             payload_attached,
             has_arm: spec.config.has_arm(),
             sample: None,
+            gripper_set: None,
+            exchanged: false,
             plant_rec: pb,
             ctrl_rec: cb,
             rec,
@@ -596,9 +604,48 @@ impl CoSim {
         self.k as f64 * self.dt
     }
 
+    /// The next communication point's index (`t_k = k·dt`).
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// Moves to communication point `k`, after the master restored both FMUs' states saved at
+    /// `t_k` (`fmi2SetFMUstate`): every input is set again at the next exchange.
+    pub fn seek(&mut self, k: usize) {
+        self.k = k;
+        self.gripper_set = None;
+        self.exchanged = false;
+    }
+
+    /// Where a value the master itself moved at this communication point can be found in
+    /// [`CoSim::exchanged`], so that a master that records outputs need not read it again with
+    /// an `fmi2Get*`: `(in the plant's input buffer?, index)` for a controller input or a
+    /// connected controller output (`on_ctrl`), or a plant input or connected plant output;
+    /// `None` for any other variable.
+    pub fn exchanged_at(&self, on_ctrl: bool, vr: u32) -> Option<(bool, usize)> {
+        let pos = |list: &[u32]| list.iter().position(|&v| v == vr);
+        if on_ctrl {
+            pos(&self.ctrl_in)
+                .map(|i| (false, i))
+                .or_else(|| pos(&self.c2p).map(|i| (true, i)))
+        } else {
+            pos(&self.plant_in)
+                .map(|i| (true, i))
+                .or_else(|| pos(&self.p2c).map(|i| (false, i)))
+        }
+    }
+
+    /// The Real inputs the last [`CoSim::exchange_and_step_controller`] set, `(controller's,
+    /// plant's)`, indexed as [`CoSim::exchanged_at`] says; `None` before the first exchange and
+    /// after the plant stepped (the plant's outputs have moved on).
+    pub fn exchanged(&self) -> Option<(&[f64], &[f64])> {
+        self.exchanged.then_some((&self.ctrl_buf, &self.plant_buf))
+    }
+
     /// Everything at the current communication point up to (not including) the plant's step:
     /// afterwards the outputs of both slaves describe `t_k` as a native [`Record`] does.
     pub fn exchange_and_step_controller(&mut self) -> Result<(), MasterError> {
+        self.exchanged = false;
         let t = self.time();
         let s = self.sample_at(self.k);
         let (connected, reference) = self.ctrl_buf.split_at_mut(self.p2c.len());
@@ -610,9 +657,15 @@ impl CoSim {
         ]);
         let r = self.ctrl.inst.set_real(&self.ctrl_in, &self.ctrl_buf);
         r.map_err(self.ctrl.fail(|| "fmi2SetReal"))?;
-        let gripper = [i32::from(s.payload_attached && self.has_arm)];
-        let r = self.ctrl.inst.set_boolean(&[self.payload_attached.1], &gripper);
-        r.map_err(self.ctrl.fail(|| "fmi2SetBoolean"))?;
+        let attached = s.payload_attached && self.has_arm;
+        let gripper = [i32::from(attached)];
+        let set_gripper = self.gripper_set != Some(attached);
+        if set_gripper {
+            // Invalid until both FMUs have taken it.
+            self.gripper_set = None;
+            let r = self.ctrl.inst.set_boolean(&[self.payload_attached.1], &gripper);
+            r.map_err(self.ctrl.fail(|| "fmi2SetBoolean"))?;
+        }
         let r = self.ctrl.inst.do_step(t, self.dt, true);
         r.map_err(self.ctrl.fail(|| format!("fmi2DoStep at t = {t}")))?;
         let (connected, inputs) = self.plant_buf.split_at_mut(self.c2p.len());
@@ -623,14 +676,19 @@ impl CoSim {
         ]);
         let r = self.plant.inst.set_real(&self.plant_in, &self.plant_buf);
         r.map_err(self.plant.fail(|| "fmi2SetReal"))?;
-        let r = self.plant.inst.set_boolean(&[self.payload_attached.0], &gripper);
-        r.map_err(self.plant.fail(|| "fmi2SetBoolean"))?;
+        if set_gripper {
+            let r = self.plant.inst.set_boolean(&[self.payload_attached.0], &gripper);
+            r.map_err(self.plant.fail(|| "fmi2SetBoolean"))?;
+            self.gripper_set = Some(attached);
+        }
+        self.exchanged = true;
         Ok(())
     }
 
     /// The plant's `doStep` from `t_k` to `t_{k+1}`.
     pub fn step_plant(&mut self) -> Result<(), MasterError> {
         let t = self.time();
+        self.exchanged = false;
         let r = self.plant.inst.do_step(t, self.dt, true);
         r.map_err(self.plant.fail(|| format!("fmi2DoStep at t = {t}")))?;
         self.k += 1;

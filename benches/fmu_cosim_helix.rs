@@ -1,6 +1,8 @@
 //! `fmu_cosim_helix`: the 35 s helix with `uam-adaptive` (17 501 controller samples), natively
 //! (`uam_sim::runner::run`, which keeps a `Record` per sample) and through both FMUs via the `fmi`
-//! crate (the same loop, reading every CSV column once per sample). Goal: FMU ≤ 1.1× native.
+//! crate (the same loop, recording every CSV column once per sample: read with `fmi2Get*`, or
+//! taken from the master's exchange buffers where the master moved the value itself,
+//! `Columns::recording`). Goal: FMU ≤ 1.1× native.
 //!
 //! `cargo bench -p uam --bench fmu_cosim_helix` (about a minute); `scripts/bench_instructions.sh`
 //! prints the same comparison in instructions (callgrind), which do not move with the load.
@@ -29,8 +31,9 @@ fn spec() -> RunSpec {
     RunSpec::new(ScenarioKind::Helix, Config::UamAdaptive)
 }
 
-/// One co-simulation of `rows` rows, reading every CSV column at each row (grouped by FMU
-/// and type, as the native runner keeps a `Record` and not CSV order).
+/// One co-simulation of `rows` rows, recording every CSV column at each row (grouped by FMU
+/// and type, as the native runner keeps a `Record` and not CSV order). `columns` may come from
+/// another `CoSim` of the same FMUs: the exchange buffers' layout depends on the FMUs only.
 fn fmu_run(spec: &RunSpec, columns: &Columns, rows: usize) -> f64 {
     let mut sim = cosim(spec, "bench");
     let mut row = vec![0.0; columns.names.len()];
@@ -42,7 +45,8 @@ fn fmu_run(spec: &RunSpec, columns: &Columns, rows: usize) -> f64 {
 fn setup() -> (RunSpec, usize, Columns) {
     let spec = spec();
     let native = run(&spec).expect("native run");
-    let columns = Columns::csv(&native.records[0], &cosim(&spec, "bench-columns"));
+    let sim = cosim(&spec, "bench-columns");
+    let columns = Columns::csv(&native.records[0], &sim).recording(&sim);
     (spec, native.records.len(), columns)
 }
 
@@ -106,7 +110,7 @@ fn main() {
                     rows = r.parse::<usize>().expect("UAM_BENCH_ROWS").clamp(1, rows);
                 }
                 let sim = cosim(&spec, "bench-columns");
-                let columns = Columns::csv(&native.records[0], &sim);
+                let columns = Columns::csv(&native.records[0], &sim).recording(&sim);
                 let (calls, read, taken) = columns.cost();
                 let (p2c, c2p) = sim.connections();
                 let [real, int, boolean] = read;

@@ -5,8 +5,8 @@
 #   scripts/bench_instructions.sh
 #
 # prints the instructions of one 35 s helix natively (`uam_sim::runner::run`) and through
-# both FMUs (the bench's `fmu_run`: the same loop via the `fmi` crate, every CSV column read
-# at each row), their ratio, and the FMU path's overhead per row. Only the two functions are
+# both FMUs (the bench's `fmu_run`: the same loop via the `fmi` crate, every CSV column
+# recorded at each row), their ratio, and the FMU path's overhead per row. Only the two functions are
 # counted (`--toggle-collect`), so building the FMUs and loading them is not. Needs valgrind
 # (`apt-get install valgrind`); takes about a minute and a half.
 set -euo pipefail

@@ -128,3 +128,32 @@ fn a_deserialized_state_overrides_a_different_run_and_the_models_refuse_each_oth
         .deserialize_fmu_state(&p_bytes[..p_bytes.len() / 2])
         .is_err());
 }
+
+/// A state restored just before the gripper closes continues identically: the master forgets
+/// the `payload.attached` it last set ([`CoSim::seek`]), so the restored FMUs (gripper open)
+/// get the closing command again. A master that kept its cache (gripper closed) would skip it.
+#[test]
+fn a_state_restored_at_the_grasp_sets_the_gripper_again() {
+    let spec = RunSpec::new(ScenarioKind::Pickup, Config::UamAdaptive);
+    let mut sim = cosim(&spec, "state-grasp");
+    let scenario = spec.scenario();
+    let grasp = (0..sim.rows())
+        .find(|&k| scenario.sample(k as f64 * sim.dt).payload_attached)
+        .expect("the pickup closes the gripper");
+    assert!(grasp > 0 && !scenario.sample((grasp - 1) as f64 * sim.dt).payload_attached);
+    let columns = Columns::all_outputs(&sim);
+    advance(&mut sim, grasp);
+    let c_state = sim.ctrl.inst.get_fmu_state().unwrap();
+    let p_state = sim.plant.inst.get_fmu_state().unwrap();
+    let first = trace(&mut sim, 200, &columns);
+    sim.ctrl.inst.set_fmu_state(&c_state).ok().unwrap();
+    sim.plant.inst.set_fmu_state(&p_state).ok().unwrap();
+    sim.seek(grasp);
+    let again = trace(&mut sim, 200, &columns);
+    if let Some(d) = compare(&columns.names, &first, &again) {
+        panic!("after fmi2SetFMUstate at the grasp: {d}");
+    }
+    // The gripper did close in the rows compared, and the outputs saw it.
+    let attached = sim.plant.get("payload.attached").unwrap();
+    assert_eq!(attached, 1.0);
+}

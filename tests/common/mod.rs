@@ -267,9 +267,11 @@ pub fn run(sim: &mut CoSim, rows: usize, mut record: impl FnMut(&mut CoSim)) {
 }
 
 /// Where each column comes from, batched per slave and type so that a row costs a few
-/// `fmi2Get*` calls; a value the master itself moved at this communication point (an input
-/// it set, a connected output it read: [`CoSim::exchanged_at`]) is taken from the master's
-/// buffers instead of being read again.
+/// `fmi2Get*` calls. Every column is read from the FMUs (so that the tests check every
+/// getter), unless [`Columns::recording`] moved the values the master itself moved at the
+/// communication point (an input it set, a connected output it read:
+/// [`CoSim::exchanged_at`]) to the master's buffers, as a master that logs its connections
+/// records them.
 pub struct Columns {
     pub names: Vec<String>,
     time: Vec<usize>,
@@ -305,7 +307,6 @@ impl Columns {
     pub fn new(names: Vec<String>, sim: &CoSim) -> Columns {
         let mut time = Vec::new();
         let mut groups: Vec<(bool, Kind, Vec<u32>, Vec<usize>)> = Vec::new();
-        let mut exchanged: [(Vec<usize>, Vec<usize>); 2] = Default::default();
         for (j, n) in names.iter().enumerate() {
             let c = sim.ctrl.vars.get(n).copied();
             let p = sim.plant.vars.get(n).copied();
@@ -325,12 +326,6 @@ impl Columns {
             } else {
                 panic!("column {n} is neither an output nor an input of the FMUs")
             };
-            if let Some((in_plant_buf, i)) = sim.exchanged_at(is_ctrl, v.vr) {
-                let e = &mut exchanged[usize::from(in_plant_buf)];
-                e.0.push(i);
-                e.1.push(j);
-                continue;
-            }
             match groups.iter_mut().find(|g| g.0 == is_ctrl && g.1 == v.kind) {
                 Some(g) => {
                     g.2.push(v.vr);
@@ -343,8 +338,33 @@ impl Columns {
             names,
             time,
             groups,
-            exchanged,
+            exchanged: Default::default(),
         }
+    }
+
+    /// The same columns, with those whose values the master moved itself at each
+    /// communication point taken from its exchange buffers instead of an `fmi2Get*` (what
+    /// the `fmu_cosim_helix` bench records).
+    pub fn recording(mut self, sim: &CoSim) -> Columns {
+        for (is_ctrl, kind, vrs, cols) in &mut self.groups {
+            let (mut keep_vrs, mut keep_cols) = (Vec::new(), Vec::new());
+            for (&vr, &j) in vrs.iter().zip(cols.iter()) {
+                match sim.exchanged_at(*is_ctrl, *kind, vr) {
+                    Some((in_plant_buf, i)) => {
+                        let e = &mut self.exchanged[usize::from(in_plant_buf)];
+                        e.0.push(i);
+                        e.1.push(j);
+                    }
+                    None => {
+                        keep_vrs.push(vr);
+                        keep_cols.push(j);
+                    }
+                }
+            }
+            (*vrs, *cols) = (keep_vrs, keep_cols);
+        }
+        self.groups.retain(|g| !g.2.is_empty());
+        self
     }
 
     /// Per row: the `fmi2Get*` calls, the values they read as `[Real, Integer, Boolean]`,
@@ -355,8 +375,8 @@ impl Columns {
         for (_, kind, vrs, _) in &self.groups {
             let (k, n) = match kind {
                 Kind::Real => (0, 1),
-                Kind::Integer => (1, vrs.len().div_ceil(16)),
-                _ => (2, vrs.len().div_ceil(16)),
+                Kind::Integer => (1, vrs.len().div_ceil(uam_cosim::GET_BATCH)),
+                _ => (2, vrs.len().div_ceil(uam_cosim::GET_BATCH)),
             };
             calls += n;
             read[k] += vrs.len();
@@ -392,7 +412,12 @@ impl Columns {
             ok(slave.get_as_f64(*kind, vrs, values));
             rest = r;
         }
-        let (ctrl, plant) = sim.exchanged().expect("a row is read after the exchange");
+        if self.exchanged.iter().all(|e| e.0.is_empty()) {
+            return;
+        }
+        let (ctrl, plant) = sim
+            .exchanged()
+            .expect("columns from the exchange are read after the exchange");
         for ((at, _), buf) in self.exchanged.iter().zip([ctrl, plant]) {
             let (values, r) = rest.split_at_mut(at.len());
             for (v, &i) in values.iter_mut().zip(at) {

@@ -148,6 +148,10 @@ impl fmt::Display for MasterError {
 
 impl std::error::Error for MasterError {}
 
+/// Integer and Boolean values [`Slave::get_as_f64`] reads per `fmi2Get*` call (through a
+/// buffer on the stack).
+pub const GET_BATCH: usize = 16;
+
 // ---------------------------------------------------------------------------------------------
 // One slave with name lookup
 // ---------------------------------------------------------------------------------------------
@@ -244,7 +248,7 @@ impl Slave {
     }
 
     /// Reads variables of one kind (Real, Integer or Boolean) into `out` as `f64` (Booleans as
-    /// 0/1), one `fmi2Get*` call for all of them (Integer/Boolean: one per 16 values), without
+    /// 0/1), one `fmi2Get*` call for all of them (Integer/Boolean: one per [`GET_BATCH`] values), without
     /// allocating.
     pub fn get_as_f64(&mut self, kind: Kind, vrs: &[u32], out: &mut [f64]) -> Result<(), MasterError> {
         let call = || format!("reading value references {vrs:?}");
@@ -263,8 +267,8 @@ impl Slave {
         match kind {
             Kind::Real => self.inst.get_real(vrs, out).map(|_| ()).map_err(self.fail(call)),
             Kind::Integer | Kind::Boolean => {
-                let mut x = [0; 16];
-                for (vrs, out) in vrs.chunks(16).zip(out.chunks_mut(16)) {
+                let mut x = [0; GET_BATCH];
+                for (vrs, out) in vrs.chunks(GET_BATCH).zip(out.chunks_mut(GET_BATCH)) {
                     let x = &mut x[..vrs.len()];
                     let r = if kind == Kind::Integer {
                         self.inst.get_integer(vrs, x)
@@ -532,6 +536,7 @@ impl CoSim {
     /// the named parameters (which override the fields they name) to the same values, the
     /// plant's start pose and the scenario's initial plant inputs (they set the trim pose).
     pub fn set_parameters(&mut self, spec: &RunSpec) -> Result<(), MasterError> {
+        self.gripper_set = None;
         let b = |x: bool| f64::from(u8::from(x));
         let cp = spec.controller_params();
         let c = &mut self.ctrl;
@@ -609,8 +614,11 @@ impl CoSim {
         self.k
     }
 
-    /// Moves to communication point `k`, after the master restored both FMUs' states saved at
-    /// `t_k` (`fmi2SetFMUstate`): every input is set again at the next exchange.
+    /// Moves to communication point `k` and forgets which inputs the FMUs hold, so that every
+    /// input is set again at the next exchange. Call it whenever the FMUs' inputs may have
+    /// changed behind the master's back: after restoring both FMUs' states saved at `t_k`
+    /// (`fmi2SetFMUstate`, also at the current point), after `fmi2Reset`, or after setting an
+    /// input the master drives (e.g. `payload.attached`) through [`CoSim::ctrl`]/[`CoSim::plant`].
     pub fn seek(&mut self, k: usize) {
         self.k = k;
         self.gripper_set = None;
@@ -619,10 +627,13 @@ impl CoSim {
 
     /// Where a value the master itself moved at this communication point can be found in
     /// [`CoSim::exchanged`], so that a master that records outputs need not read it again with
-    /// an `fmi2Get*`: `(in the plant's input buffer?, index)` for a controller input or a
-    /// connected controller output (`on_ctrl`), or a plant input or connected plant output;
-    /// `None` for any other variable.
-    pub fn exchanged_at(&self, on_ctrl: bool, vr: u32) -> Option<(bool, usize)> {
+    /// an `fmi2Get*`: `(in the plant's input buffer?, index)` for a Real controller input the
+    /// master sets or a connected controller output (`on_ctrl`), or the same on the plant;
+    /// `None` for any other variable (value references are unique per type only).
+    pub fn exchanged_at(&self, on_ctrl: bool, kind: Kind, vr: u32) -> Option<(bool, usize)> {
+        if kind != Kind::Real {
+            return None;
+        }
         let pos = |list: &[u32]| list.iter().position(|&v| v == vr);
         if on_ctrl {
             pos(&self.ctrl_in)

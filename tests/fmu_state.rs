@@ -153,7 +153,7 @@ fn a_state_restored_at_the_grasp_sets_the_gripper_again() {
     if let Some(d) = compare(&columns.names, &first, &again) {
         panic!("after fmi2SetFMUstate at the grasp: {d}");
     }
-    // The gripper did close in the rows compared, and the outputs saw it.
+    // The rows compared do include the gripper closing.
     let attached = sim.plant.get("payload.attached").unwrap();
     assert_eq!(attached, 1.0);
 }

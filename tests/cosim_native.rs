@@ -56,3 +56,23 @@ fn step_uav_fixed_without_noise_is_bit_identical() {
 fn pickup_uam_model_is_bit_identical_to_the_native_run() {
     check(RunSpec::new(ScenarioKind::Pickup, Config::UamModel), "pickup-model");
 }
+
+/// The test binaries' FMU imports are extracted under `target/` into one directory per binary
+/// that the next run empties, not into `/tmp/fmi-rs*` (a `static` import is never dropped, so
+/// a temporary directory of the `fmi` crate would outlive every run and pile up).
+#[test]
+fn the_imports_are_extracted_under_target_and_replaced_each_run() {
+    use fmi::traits::FmiImport;
+    let f = common::fmus();
+    let imports = f.dir.join("imports");
+    for import in [&f.controller, &f.plant] {
+        assert!(
+            import.archive_path().starts_with(&imports),
+            "{} is not under {}",
+            import.archive_path().display(),
+            imports.display()
+        );
+    }
+    let entries = std::fs::read_dir(&imports).unwrap().count();
+    assert_eq!(entries, 2, "{}: one extraction per FMU", imports.display());
+}

@@ -38,13 +38,28 @@ pub fn fmus() -> &'static Fmus {
         let stem = stem.rsplit_once('-').map_or(stem.as_str(), |(s, _)| s).to_owned();
         let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fmus-{stem}"));
         let [c, p] = uam_fmus::write_host_fmus(&dir).expect("packaging the FMUs (are the cdylibs built?)");
-        let (c, p) = (c.fmu.path, p.fmu.path);
+        let imports = dir.join("imports");
+        let _ = std::fs::remove_dir_all(&imports);
         Fmus {
-            controller: Arc::new(fmi::import::from_path(&c).expect("importing UamController.fmu")),
-            plant: Arc::new(fmi::import::from_path(&p).expect("importing UamPlant.fmu")),
+            controller: Arc::new(import(&c.fmu.path, &imports)),
+            plant: Arc::new(import(&p.fmu.path, &imports)),
             dir,
         }
     })
+}
+
+/// Imports `fmu` as `fmi::import::from_path` does, but extracted into a fresh directory under
+/// `parent` (which [`fmus`] empties first) instead of `/tmp/fmi-rs*`: the imports live in a
+/// `static`, which is never dropped, so a temporary directory would outlive every run.
+fn import(fmu: &std::path::Path, parent: &std::path::Path) -> Fmi2Import {
+    let extract = || -> Result<Fmi2Import, Box<dyn std::error::Error>> {
+        std::fs::create_dir_all(parent)?;
+        let dir = tempfile::Builder::new().prefix("fmu").tempdir_in(parent)?;
+        zip::ZipArchive::new(std::fs::File::open(fmu)?)?.extract(dir.path())?;
+        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))?;
+        Ok(<Fmi2Import as fmi::traits::FmiImport>::new(dir, &xml)?)
+    };
+    extract().unwrap_or_else(|e| panic!("importing {}: {e}", fmu.display()))
 }
 
 /// `(instance name, level, message)` of every message the FMUs logged (the `fmi` crate turns

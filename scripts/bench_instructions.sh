@@ -16,6 +16,9 @@
 # them is not. Needs valgrind (`apt-get install valgrind`); takes about a minute.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The FMUs' release libraries keep their symbol table (crates/fmu-build.rs), so that callgrind
+# names the functions inside them.
+export UAM_FMU_KEEP_SYMBOLS=1
 command -v valgrind >/dev/null || { echo "bench_instructions.sh: valgrind is not installed" >&2; exit 1; }
 cargo build --release -q -p fmu-controller -p fmu-plant
 bench=$(cargo bench -q -p uam --bench fmu_cosim_helix --no-run --message-format=json 2>/dev/null |

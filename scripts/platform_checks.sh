@@ -64,7 +64,7 @@ for i in z.infolist():
     if i.filename.startswith("binaries/") and not i.is_dir():
         if i.filename not in doc:
             sys.exit(f"{i.filename} not listed in documentation/platforms.md")
-        if i.compress_size > 1 << 20:
+        if i.compress_size > 1_000_000:
             sys.exit(f"{i.filename}: {i.compress_size} bytes compressed > 1 MB")
         out.append(f"{i.filename} {i.compress_size / 1e6:.2f} MB")
 print(", ".join(out))
@@ -75,10 +75,20 @@ PY
     dll="$out/unpacked/x86/$m/binaries/win64/$m.dll"
     exports=$(x86_64-w64-mingw32-objdump -p "$dll" | awk '/\[Ordinal\/Name Pointer\] Table/{t=1; next} t && /^[ \t]*\[/{print $NF; next} t{exit}' | sort)
     if [ "$exports" = "$expected" ]; then ok "$m.dll exports exactly the 34 FMI 2.0 functions"; else bad "$m.dll exports: $(diff <(echo "$expected") <(echo "$exports") | grep '^[<>]' | tr '\n' ' ')"; fi
-    so="$out/unpacked/arm/$m/binaries/linux64/$m.so"
-    exports=$(aarch64-linux-gnu-nm -D --defined-only "$so" | awk '$2 == "T" {print $3}' | sort)
-    arch=$(aarch64-linux-gnu-readelf -h "$so" | awk -F: '/Machine/{gsub(/^ +/, "", $2); print $2}')
-    if [ "$exports" = "$expected" ] && [ "$arch" = AArch64 ]; then ok "aarch64 $m.so ($arch) exports exactly the 34 FMI 2.0 functions"; else bad "aarch64 $m.so ($arch): $(diff <(echo "$expected") <(echo "$exports") | grep '^[<>]' | tr '\n' ' ')"; fi
+    # Both Linux libraries: every defined dynamic symbol (any type) is one of the 34, and no
+    # symbol table is left (crates/fmu-build.rs links them with --strip-all).
+    for v in "x86:Advanced Micro Devices X86-64:" "arm:AArch64:aarch64-linux-gnu-"; do
+        IFS=: read -r variant want tools <<<"$v"
+        so="$out/unpacked/$variant/$m/binaries/linux64/$m.so"
+        exports=$("${tools}nm" -D --defined-only "$so" | awk '{print $NF}' | sort)
+        arch=$("${tools}readelf" -h "$so" | awk -F: '/Machine/{gsub(/^ +/, "", $2); print $2}')
+        symtab=$("${tools}readelf" -S -W "$so" | grep -c '\.symtab' || true)
+        if [ "$exports" = "$expected" ] && [ "$arch" = "$want" ] && [ "$symtab" -eq 0 ]; then
+            ok "$variant $m.so ($arch) exports exactly the 34 FMI 2.0 functions, no symbol table"
+        else
+            bad "$variant $m.so ($arch, $symtab .symtab): $(diff <(echo "$expected") <(echo "$exports") | grep '^[<>]' | tr '\n' ' ')"
+        fi
+    done
 done
 
 # 4. The C master on each platform.

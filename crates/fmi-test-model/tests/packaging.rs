@@ -7,7 +7,7 @@ use std::str::FromStr;
 
 use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
 use fmi_test_model::{Oscillator, VARIABLES};
-use uam_fmi::package::{documentation_html, locate_cdylib, platforms_doc, write_fmu, Platform};
+use uam_fmi::package::{documentation_html, locate_cdylib, platforms_doc, runs_on, write_fmu, Platform};
 use uam_fmi::xml::{model_description, model_structure};
 use uam_fmi::Fmi2Model;
 
@@ -120,11 +120,40 @@ fn the_fmu_archive_has_the_standard_layout() {
     );
     assert_eq!(read("binaries/linux64/fmi_test_model.so"), std::fs::read(&lib).unwrap());
     assert_eq!(read("documentation/notes/readme.txt"), b"hello");
-    let size = std::fs::metadata(&lib).unwrap().len() as usize;
+    let bytes = std::fs::read(&lib).unwrap();
     let platforms = String::from_utf8(read("documentation/platforms.md")).unwrap();
-    assert_eq!(platforms, platforms_doc::<Oscillator>(&[(Platform::Linux64, size)]));
+    assert_eq!(
+        platforms,
+        platforms_doc::<Oscillator>(&[(Platform::Linux64, &bytes[..])])
+    );
     assert!(platforms
         .contains("| linux64 (x86_64 Linux) | `binaries/linux64/fmi_test_model.so` | `x86_64-unknown-linux-gnu` |"));
+    // The glibc the library needs, read from its version names (a Rust cdylib needs at least
+    // glibc 2.17, Rust's minimum on x86_64 Linux).
+    let needs = runs_on(Platform::Linux64, &bytes);
+    let minor: u32 = needs
+        .strip_prefix("Linux with glibc ≥ 2.")
+        .and_then(|v| v.split('.').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("{needs}"));
+    assert!(minor >= 17, "{needs}");
+    assert!(
+        platforms.contains(&format!(" | {} | {needs} |", bytes.len())),
+        "{platforms}"
+    );
+    assert_eq!(
+        runs_on(Platform::Linux64, b"\0GLIBC_2.2.5\0GLIBC_2.34\0GLIBC_2.3\0"),
+        "Linux with glibc ≥ 2.34"
+    );
+    assert_eq!(
+        runs_on(Platform::LinuxAarch64, b"\0GLIBC_2.17\0"),
+        "Linux with glibc ≥ 2.17"
+    );
+    assert_eq!(
+        runs_on(Platform::Linux64, b"no versions"),
+        "Linux (no glibc symbol versions found)"
+    );
+    assert_eq!(runs_on(Platform::Win64, &bytes), "Windows 10 or later (x86_64)");
     assert!(!platforms.contains("win64"), "{platforms}");
     let html = String::from_utf8(read("documentation/index.html")).unwrap();
     assert_eq!(html, documentation_html::<Oscillator>());

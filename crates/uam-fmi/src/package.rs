@@ -212,8 +212,8 @@ pub fn write_fmu<M: Fmi2Model>(
         zip.start_file("documentation/index.html", file)?;
         zip.write_all(documentation_html::<M>().as_bytes())?;
         zip.start_file(format!("documentation/{PLATFORMS_DOC}"), file)?;
-        let sizes: Vec<(Platform, usize)> = libs.iter().map(|(p, b)| (*p, b.len())).collect();
-        zip.write_all(platforms_doc::<M>(&sizes).as_bytes())?;
+        let binaries: Vec<(Platform, &[u8])> = libs.iter().map(|(p, b)| (*p, &b[..])).collect();
+        zip.write_all(platforms_doc::<M>(&binaries).as_bytes())?;
         for (name, bytes) in documentation {
             zip.start_file(format!("documentation/{name}"), file)?;
             zip.write_all(bytes)?;
@@ -242,20 +242,23 @@ pub fn holds_guid<M: Fmi2Model>(path: &Path) -> io::Result<bool> {
     Ok(contains(&fs::read(path)?, M::GUID.as_bytes()))
 }
 
-/// `documentation/platforms.md`: the binaries inside (platform, file, Rust target, size) and
-/// where the other platforms are.
-pub fn platforms_doc<M: Fmi2Model>(binaries: &[(Platform, usize)]) -> String {
+/// `documentation/platforms.md`: the binaries inside (platform, file, Rust target, size, what
+/// the system must provide: [`runs_on`]) and where the other platforms are.
+pub fn platforms_doc<M: Fmi2Model>(binaries: &[(Platform, &[u8])]) -> String {
     let mut d = format!(
-        "# {} — platforms inside\n\n| platform | file | built for (Rust target) | size [bytes] |\n|---|---|---|---|\n",
+        "# {} — platforms inside\n\n| platform | file | built for (Rust target) | size [bytes] | runs on |\n\
+         |---|---|---|---|---|\n",
         M::MODEL_NAME
     );
-    for (p, size) in binaries {
+    for (p, bytes) in binaries {
         let _ = writeln!(
             d,
-            "| {} | `{}` | `{}` | {size} |",
+            "| {} | `{}` | `{}` | {} | {} |",
             p.label(),
             binary_path::<M>(*p),
-            p.triple()
+            p.triple(),
+            bytes.len(),
+            runs_on(*p, bytes)
         );
     }
     let arm = binaries.iter().any(|(p, _)| *p == Platform::LinuxAarch64);
@@ -268,6 +271,39 @@ pub fn platforms_doc<M: Fmi2Model>(binaries: &[(Platform, usize)]) -> String {
          aarch64 Linux ships as a separate FMU of the same name (`aarch64-linux/` next to this one) when it was built.\n"
     });
     d
+}
+
+/// What a binary for `platform` needs of the system that loads it. Linux: the newest glibc
+/// symbol version it links against (the `GLIBC_2.x` version names in its dynamic string table
+/// set by the glibc of the machine that built it), e.g. "glibc ≥ 2.34". Windows: Windows 10 or
+/// later (Rust's `x86_64-pc-windows-gnu` standard library needs `ProcessPrng` of
+/// `bcryptprimitives.dll`).
+pub fn runs_on(platform: Platform, binary: &[u8]) -> String {
+    match platform {
+        Platform::Win64 => "Windows 10 or later (x86_64)".to_owned(),
+        Platform::Linux64 | Platform::LinuxAarch64 => {
+            let tag = b"GLIBC_2.";
+            let newest = (0..binary.len().saturating_sub(tag.len()))
+                .filter(|&i| binary[i..].starts_with(tag))
+                .filter_map(|i| {
+                    let rest = &binary[i + tag.len()..];
+                    let n = rest.iter().take_while(|b| b.is_ascii_digit() || **b == b'.').count();
+                    let v = std::str::from_utf8(&rest[..n]).ok()?.trim_end_matches('.');
+                    let mut parts = v.split('.').map(|x| x.parse::<u32>());
+                    match (parts.next(), parts.next(), parts.next()) {
+                        (Some(Ok(minor)), None, _) => Some((minor, 0)),
+                        (Some(Ok(minor)), Some(Ok(patch)), None) => Some((minor, patch)),
+                        _ => None,
+                    }
+                })
+                .max();
+            match newest {
+                Some((minor, 0)) => format!("Linux with glibc ≥ 2.{minor}"),
+                Some((minor, patch)) => format!("Linux with glibc ≥ 2.{minor}.{patch}"),
+                None => "Linux (no glibc symbol versions found)".to_owned(),
+            }
+        }
+    }
 }
 
 /// `documentation/index.html`: the model's description and a table of every variable (name,

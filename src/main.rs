@@ -140,15 +140,23 @@ enum Command {
     Ssp {
         #[arg(long)]
         out: PathBuf,
+        /// Package the libraries already built; do not cross-build (see `uam fmu`).
+        #[arg(long)]
+        no_cross_build: bool,
     },
     /// Print the FMUs' variables (ports, parameters) as Markdown tables.
     Ports,
     /// Write `DIR/UamController.fmu` and `DIR/UamPlant.fmu` (linux64, and win64 when
     /// cross-built) and `DIR/aarch64-linux/*.fmu` (when cross-built); prints which platforms
-    /// went in (`scripts/build_fmus.sh` builds them all).
+    /// went in. First cross-builds the FMU libraries for every foreign platform whose Rust
+    /// target and linker are installed (`cargo build --target ...` in this binary's source
+    /// tree and target directory; `scripts/build_fmus.sh` also installs the targets).
     Fmu {
         #[arg(long)]
         out: PathBuf,
+        /// Package the libraries already built; do not cross-build.
+        #[arg(long)]
+        no_cross_build: bool,
     },
 }
 
@@ -266,7 +274,10 @@ fn real_main(cli: Cli) -> Result<(), String> {
             print!("{}", uam_fmus::platform_report(&fmus));
             Ok(())
         }
-        Command::Ssp { out } => {
+        Command::Ssp { out, no_cross_build } => {
+            if !no_cross_build {
+                cross_build()?;
+            }
             let mut fmus = write_fmus(&out)?.to_vec();
             let err = |e: std::io::Error| format!("writing to {}: {e}", out.display());
             fmus.insert(0, uam_fmus::write_scenario_fmu(&out).map_err(err)?);
@@ -341,7 +352,10 @@ fn real_main(cli: Cli) -> Result<(), String> {
             print!("{}", uam::ports_doc::markdown());
             Ok(())
         }
-        Command::Fmu { out } => {
+        Command::Fmu { out, no_cross_build } => {
+            if !no_cross_build {
+                cross_build()?;
+            }
             let fmus = write_fmus(&out)?;
             print!("{}", uam_fmus::platform_report(&fmus));
             Ok(())
@@ -381,6 +395,92 @@ fn write_fmus(out: &Path) -> Result<[uam_fmus::Packaged; 2], String> {
             out.display()
         )
     })
+}
+
+/// The linker `.cargo/config.toml` names for a foreign platform's Rust target.
+fn cross_linker(p: uam_fmi::package::Platform) -> &'static str {
+    match p {
+        uam_fmi::package::Platform::Win64 => "x86_64-w64-mingw32-gcc",
+        _ => "aarch64-linux-gnu-gcc",
+    }
+}
+
+/// `uam fmu` / `uam ssp`: cross-builds the three FMU libraries, with this binary's profile into
+/// its target directory, for every foreign platform whose Rust target (`rustc --print
+/// target-libdir`) and linker (on `PATH`) are installed, in one `cargo build`; says which it
+/// builds and which it cannot (what to install). Nothing to do with only the host toolchain,
+/// or when this binary is not in the cargo target directory of its source tree.
+fn cross_build() -> Result<(), String> {
+    use uam_fmi::package::Platform;
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml");
+    let Ok((target_dir, profile)) = uam_fmi::package::target_dir_and_profile() else {
+        return Ok(());
+    };
+    // A cargo target directory (cargo keeps `.rustc_info.json` there) and the source tree.
+    if !manifest.is_file() || !target_dir.join(".rustc_info.json").is_file() {
+        return Ok(());
+    }
+    let rustc = std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into());
+    let on_path = |exe: &str| {
+        std::env::var_os("PATH").is_some_and(|paths| std::env::split_paths(&paths).any(|d| d.join(exe).is_file()))
+    };
+    let mut build = Vec::new();
+    for p in Platform::ALL.into_iter().filter(|&p| Platform::host() != Some(p)) {
+        let libdir = std::process::Command::new(&rustc)
+            .args(["--print", "target-libdir", "--target", p.triple()])
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
+        let installed = libdir.is_some_and(|d| std::fs::read_dir(d).is_ok_and(|mut e| e.next().is_some()));
+        let linker = cross_linker(p);
+        match (installed, on_path(linker)) {
+            (true, true) => build.push(p),
+            (installed, linked) => {
+                let mut need = Vec::new();
+                if !installed {
+                    need.push(format!("rustup target add {}", p.triple()));
+                }
+                if !linked {
+                    need.push(format!("the linker {linker}"));
+                }
+                println!("note: not cross-building {} (needs {})", p.label(), need.join(" and "));
+            }
+        }
+    }
+    if build.is_empty() {
+        return Ok(());
+    }
+    let names: Vec<&str> = build.iter().map(|p| p.label()).collect();
+    println!("cross-building the FMU libraries for {} ...", names.join(", "));
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.arg("build").arg("--quiet").arg("--manifest-path").arg(&manifest);
+    cmd.arg("--target-dir").arg(&target_dir);
+    match profile.as_str() {
+        "debug" => {}
+        "release" => {
+            cmd.arg("--release");
+        }
+        other => {
+            cmd.args(["--profile", other]);
+        }
+    }
+    for p in &build {
+        cmd.arg(format!("--target={}", p.triple()));
+    }
+    cmd.args(["-p", "fmu-controller", "-p", "fmu-plant", "-p", "fmu-scenario"]);
+    let status = cmd
+        .status()
+        .map_err(|e| format!("running cargo to cross-build the FMUs: {e}"))?;
+    if !status.success() {
+        return Err(format!(
+            "cross-building the FMU libraries for {} failed ({status}); `--no-cross-build` packages the \
+             libraries already built",
+            names.join(", ")
+        ));
+    }
+    Ok(())
 }
 
 /// Runs are independent and deterministic: run them on all cores.

@@ -85,9 +85,6 @@ pub struct Packaged {
     pub arm64: Option<Written>,
     /// Platforms not packaged: `(platform, why)`.
     pub missing: Vec<(Platform, String)>,
-    /// Cross-built libraries packaged although older than the host library (built before
-    /// the last change of the code?): `(platform, library)`.
-    pub older: Vec<(Platform, PathBuf)>,
 }
 
 impl Packaged {
@@ -109,26 +106,14 @@ pub fn platform_report(packaged: &[Packaged]) -> String {
             s.push_str(&format!("{}: {}\n", w.path.display(), names.join(", ")));
         }
     }
-    for p in packaged {
-        for (platform, lib) in &p.older {
-            s.push_str(&format!(
-                "warning: {} ({}) is older than the host library: rebuild it if the code changed since \
-                 (scripts/build_fmus.sh)\n",
-                lib.display(),
-                platform.label()
-            ));
-        }
-    }
-    let mut missing: Vec<Platform> = packaged.iter().flat_map(|p| p.missing.iter().map(|m| m.0)).collect();
+    let mut missing: Vec<(Platform, &str)> = packaged
+        .iter()
+        .flat_map(|p| p.missing.iter().map(|(m, why)| (*m, why.as_str())))
+        .collect();
     missing.sort();
-    missing.dedup();
-    if !missing.is_empty() {
-        let names: Vec<&str> = missing.iter().map(|m| m.label()).collect();
-        s.push_str(&format!(
-            "note: not included: {} (their cross-built libraries were not found in target/<triple>/release/: \
-             scripts/build_fmus.sh installs the targets and builds them)\n",
-            names.join(", ")
-        ));
+    missing.dedup_by_key(|m| m.0);
+    for (platform, why) in missing {
+        s.push_str(&format!("note: not included: {} ({why})\n", platform.label()));
     }
     s
 }
@@ -143,7 +128,9 @@ fn libraries(lib: &str) -> Vec<(Platform, Result<PathBuf, String>)> {
 
 /// Packages model `M` from the cdylibs of `lib` into `out_dir/<file>` (linux64 + win64) and
 /// `out_dir/aarch64-linux/<file>`. The host library must exist; the others are optional (left
-/// out with the reason). A library that exists but does not hold `M`'s GUID is an error.
+/// out with the reason). A cross-built library is left out too when it does not hold `M`'s
+/// GUID (another interface) or is older than the host library (built before the code last
+/// changed, as far as the files can tell): an FMU never carries binaries of two versions.
 fn package<M: uam_fmi::Fmi2Model>(
     out_dir: &Path,
     file: &str,
@@ -155,9 +142,27 @@ fn package<M: uam_fmi::Fmi2Model>(
     let mut missing = Vec::new();
     let mut main: Vec<(Platform, &Path)> = Vec::new();
     let mut arm: Vec<(Platform, &Path)> = Vec::new();
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let host_modified = libs
+        .iter()
+        .find(|(p, _)| Platform::host() == Some(*p))
+        .and_then(|(_, l)| l.as_ref().ok())
+        .and_then(|l| modified(l));
     for (p, lib) in libs {
         let host = Platform::host() == Some(*p);
         if let (Ok(path), false) = (lib, host) {
+            if let (Some(cross), Some(h)) = (modified(path), host_modified) {
+                if cross < h {
+                    missing.push((
+                        *p,
+                        format!(
+                            "{} is older than the host library: rebuild it (scripts/build_fmus.sh)",
+                            path.display()
+                        ),
+                    ));
+                    continue;
+                }
+            }
             if !holds_guid::<M>(path)? {
                 missing.push((
                     *p,
@@ -180,19 +185,6 @@ fn package<M: uam_fmi::Fmi2Model>(
             Err(why) => missing.push((*p, why.clone())),
         }
     }
-    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
-    let host = libs
-        .iter()
-        .find(|(p, _)| Platform::host() == Some(*p))
-        .and_then(|(_, l)| l.as_ref().ok())
-        .and_then(|l| modified(l));
-    let older = main
-        .iter()
-        .chain(&arm)
-        .filter(|(p, _)| Platform::host() != Some(*p))
-        .filter(|(_, l)| matches!((modified(l), host), (Some(c), Some(h)) if c < h))
-        .map(|(p, l)| (*p, l.to_path_buf()))
-        .collect();
     let path = out_dir.join(file);
     write_fmu::<M>(&path, &main, &doc)?;
     let fmu = Written {
@@ -223,7 +215,6 @@ fn package<M: uam_fmi::Fmi2Model>(
         fmu,
         arm64,
         missing,
-        older,
     })
 }
 

@@ -59,10 +59,8 @@ fn the_plants_payload_mass_is_the_one_owner_from_t0() {
 
 /// The controller FMU with *no* parameter set flies every scenario of UamScenario.fmu well: its
 /// defaults are exactly `uam run <scenario> --config uam-model --adaptation-start 0` (checked
-/// bit for bit on every CSV column for the step test and the helix), which keeps control
-/// everywhere with attitude errors like the bare UAV's. (The pickup is not compared bit for
-/// bit: the native runner trims its initial hover with the payload attached and opens the
-/// gripper at t = 0, the plant FMU trims for the empty gripper it starts with.)
+/// bit for bit on every CSV column for every scenario), which keeps control everywhere with
+/// attitude errors like the bare UAV's.
 #[test]
 fn the_controller_defaults_are_the_model_law_from_0s_and_fly_every_scenario() {
     for kind in [ScenarioKind::Step, ScenarioKind::Helix, ScenarioKind::Pickup] {
@@ -90,13 +88,11 @@ fn the_controller_defaults_are_the_model_law_from_0s_and_fly_every_scenario() {
             lost |= ok(s.plant.get(p::TRUTH_LOST_CONTROL)) != 0.0;
         });
         assert!(!lost, "{}: the FMUs lost control", spec.label());
-        if kind != ScenarioKind::Pickup {
-            if let Some(d) = compare(&columns.names, &native_rows(&native.records), &rows) {
-                panic!(
-                    "{}: the controller FMU's defaults differ from uam-model from 0 s: {d}",
-                    spec.label()
-                );
-            }
+        if let Some(d) = compare(&columns.names, &native_rows(&native.records), &rows) {
+            panic!(
+                "{}: the controller FMU's defaults differ from uam-model from 0 s: {d}",
+                spec.label()
+            );
         }
         // "Well": attitude errors like the bare UAV's (which has no arm to adapt to) in the
         // same scenario; the step test's are dominated by its commanded 45° and 90° steps.

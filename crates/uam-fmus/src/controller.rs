@@ -302,7 +302,8 @@ pub static VARIABLES: [V; 103] = [
         .description("Health bit set: 1 invalid input (NaN/inf: last command held, filters and law frozen), \
                       2 actuator saturated, 4 roll limited, 8 adaptation active, 16 adaptation frozen, 32 Kalman update \
                       applied, 64 a weight (or the payload-mass estimate) on its bound, 128 joint encoders invalid \
-                      (the model law keeps its estimate)"),
+                      (the model law keeps its estimate), 256 implausible input (finite but outside the \
+                      plausibility limits; set with 1)"),
     output(vr::PAYLOAD_MASS_HAT, p::CTRL_PAYLOAD_MASS_HAT, |m| m.out.payload_mass_hat, "kg",
         "Payload mass estimated by the law (model law: weighted least squares on Newton's law of the whole \
          system, projected onto [0, m_max]); 0 for laws that estimate none"),
@@ -358,8 +359,8 @@ pub static VARIABLES: [V; 103] = [
         .description("Adaptive law (LawKind codes): 0 fixed (traditional INDI, Ghat_inv = G_ini_inv), 1 kalman \
                       (the paper's Kalman filter, eqs. 20-23), 2 model (configuration-aware: Ghat of the arm locked at \
                       the measured joints sens.q1..q3 with the payload mass estimated, uses payload.attached; the \
-                      default, it flies every scenario best), 3 rls, 4 lms (refused at fmi2ExitInitializationMode \
-                      while this build lacks them)"),
+                      default, it flies every scenario best), 3 rls (the 16 weights by recursive least squares with \
+                      forgetting), 4 lms (the 16 weights by normalised LMS)"),
     V::boolean(vr::ADAPTIVE, "adaptive", |m| m.law != 0)
         .parameter()
         .setter_bool(|m, b| { m.law = if b { 1 } else { 0 }; m.parameters_changed() })

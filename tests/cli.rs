@@ -307,15 +307,19 @@ fn readme_fuzz_table_is_what_fuzz_report_prints() {
 #[test]
 fn fmu_without_cross_targets_packages_the_host_and_says_what_is_missing() {
     let out = tmp("fmu-host-only");
-    let o = uam()
-        .arg("fmu")
-        .arg("--out")
-        .arg(&out)
-        .env("RUSTC", "/bin/false")
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = String::from_utf8(o.stdout).unwrap();
+    let fmu = |args: &[&str]| -> String {
+        let o = uam()
+            .arg("fmu")
+            .args(args)
+            .arg("--out")
+            .arg(&out)
+            .env("RUSTC", "/bin/false")
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let text = fmu(&[]);
     for (label, triple) in [
         ("win64 (x86_64 Windows)", "x86_64-pc-windows-gnu"),
         ("aarch64 Linux (in binaries/linux64)", "aarch64-unknown-linux-gnu"),
@@ -326,14 +330,7 @@ fn fmu_without_cross_targets_packages_the_host_and_says_what_is_missing() {
     assert!(!text.contains("cross-building the FMU libraries"), "{text}");
     let line = format!("{}: linux64 (x86_64 Linux)", out.join("UamController.fmu").display());
     assert!(text.contains(&line), "{text}");
-    let o = uam()
-        .args(["fmu", "--no-cross-build", "--out"])
-        .arg(&out)
-        .env("RUSTC", "/bin/false")
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = String::from_utf8(o.stdout).unwrap();
+    let text = fmu(&["--no-cross-build"]);
     assert!(!text.contains("cross-building"), "{text}");
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -85,6 +85,9 @@ pub struct Packaged {
     pub arm64: Option<Written>,
     /// Platforms not packaged: `(platform, why)`.
     pub missing: Vec<(Platform, String)>,
+    /// Cross-built libraries packaged although older than the host library (built before
+    /// the last change of the code, or only relinked since?): `(platform, library)`.
+    pub older: Vec<(Platform, PathBuf)>,
 }
 
 impl Packaged {
@@ -104,6 +107,16 @@ pub fn platform_report(packaged: &[Packaged]) -> String {
         for w in std::iter::once(&p.fmu).chain(&p.arm64) {
             let names: Vec<&str> = w.platforms.iter().map(|x| x.label()).collect();
             s.push_str(&format!("{}: {}\n", w.path.display(), names.join(", ")));
+        }
+    }
+    for p in packaged {
+        for (platform, lib) in &p.older {
+            s.push_str(&format!(
+                "warning: {} ({}) is older than the host library: rebuild it if the code changed since \
+                 (`uam fmu` does when the target is installed; scripts/build_fmus.sh)\n",
+                lib.display(),
+                platform.label()
+            ));
         }
     }
     let mut missing: Vec<(Platform, &str)> = packaged
@@ -129,8 +142,9 @@ fn libraries(lib: &str) -> Vec<(Platform, Result<PathBuf, String>)> {
 /// Packages model `M` from the cdylibs of `lib` into `out_dir/<file>` (linux64 + win64) and
 /// `out_dir/aarch64-linux/<file>`. The host library must exist; the others are optional (left
 /// out with the reason). A cross-built library is left out too when it does not hold `M`'s
-/// GUID (another interface) or is older than the host library (built before the code last
-/// changed, as far as the files can tell): an FMU never carries binaries of two versions.
+/// GUID (another interface); one older than the host library is packaged and reported in
+/// [`Packaged::older`] (file times cannot tell a stale library from a host library that
+/// cargo only relinked, e.g. for another feature set of the workspace).
 fn package<M: uam_fmi::Fmi2Model>(
     out_dir: &Path,
     file: &str,
@@ -151,18 +165,6 @@ fn package<M: uam_fmi::Fmi2Model>(
     for (p, lib) in libs {
         let host = Platform::host() == Some(*p);
         if let (Ok(path), false) = (lib, host) {
-            if let (Some(cross), Some(h)) = (modified(path), host_modified) {
-                if cross < h {
-                    missing.push((
-                        *p,
-                        format!(
-                            "{} is older than the host library: rebuild it (scripts/build_fmus.sh)",
-                            path.display()
-                        ),
-                    ));
-                    continue;
-                }
-            }
             if !holds_guid::<M>(path)? {
                 missing.push((
                     *p,
@@ -185,6 +187,13 @@ fn package<M: uam_fmi::Fmi2Model>(
             Err(why) => missing.push((*p, why.clone())),
         }
     }
+    let older = main
+        .iter()
+        .chain(&arm)
+        .filter(|(p, _)| Platform::host() != Some(*p))
+        .filter(|(_, l)| matches!((modified(l), host_modified), (Some(c), Some(h)) if c < h))
+        .map(|(p, l)| (*p, l.to_path_buf()))
+        .collect();
     let path = out_dir.join(file);
     write_fmu::<M>(&path, &main, &doc)?;
     let fmu = Written {
@@ -215,6 +224,7 @@ fn package<M: uam_fmi::Fmi2Model>(
         fmu,
         arm64,
         missing,
+        older,
     })
 }
 

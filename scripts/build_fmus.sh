@@ -4,12 +4,13 @@
 #     and they are missing);
 #  2. the host build: cargo build --release -p fmu-controller -p fmu-plant -p fmu-scenario and
 #     the `uam` binary;
-#  3. the cross builds: cargo build --release --target <triple> -p fmu-controller -p fmu-plant
-#     -p fmu-scenario, linked with Debian's cross compilers (apt: gcc-mingw-w64-x86-64,
-#     gcc-aarch64-linux-gnu; scripts/setup-test-env.sh installs them). The linkers are set in
-#     the repository's .cargo/config.toml ([target.<triple>] linker = ...), which also strips
-#     the MinGW DLLs' symbol tables and builds them for size;
-#  4. `uam ssp --out DIR` (default <target>/fmus): UamScenario.fmu, UamController.fmu,
+#  3. `uam ssp --out DIR` (default <target>/fmus), which first cross-builds the three FMU
+#     crates for both targets (one cargo build --release --target <triple>...), linked with
+#     Debian's cross compilers (apt: gcc-mingw-w64-x86-64, gcc-aarch64-linux-gnu;
+#     scripts/setup-test-env.sh installs them; this script stops if one is missing). The
+#     linkers are set in the repository's .cargo/config.toml ([target.<triple>] linker = ...),
+#     which also strips the MinGW DLLs' symbol tables and builds them for size. It writes
+#     UamScenario.fmu, UamController.fmu,
 #     UamPlant.fmu with binaries/linux64 + binaries/win64, DIR/aarch64-linux/*.fmu with the
 #     aarch64 library in binaries/linux64, UamSystem.ssp for both, UamSystem.json; it prints
 #     which platforms went into which file.
@@ -37,6 +38,4 @@ if command -v rustup >/dev/null; then
 fi
 
 cargo build --release -q -p fmu-controller -p fmu-plant -p fmu-scenario -p uam --bin uam
-# Both targets in one invocation: one job queue over both cores.
-cargo build --release -q "${triples[@]/#/--target=}" -p fmu-controller -p fmu-plant -p fmu-scenario
 "$target/release/uam" ssp --out "$out"

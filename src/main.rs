@@ -397,11 +397,14 @@ fn write_fmus(out: &Path) -> Result<[uam_fmus::Packaged; 2], String> {
     })
 }
 
-/// The linker `.cargo/config.toml` names for a foreign platform's Rust target.
-fn cross_linker(p: uam_fmi::package::Platform) -> &'static str {
+/// The linker `.cargo/config.toml` names for a platform's Rust target (`None`: none is
+/// configured, the target is only built natively).
+fn cross_linker(p: uam_fmi::package::Platform) -> Option<&'static str> {
+    use uam_fmi::package::Platform;
     match p {
-        uam_fmi::package::Platform::Win64 => "x86_64-w64-mingw32-gcc",
-        _ => "aarch64-linux-gnu-gcc",
+        Platform::Win64 => Some("x86_64-w64-mingw32-gcc"),
+        Platform::LinuxAarch64 => Some("aarch64-linux-gnu-gcc"),
+        Platform::Linux64 => None,
     }
 }
 
@@ -426,6 +429,13 @@ fn cross_build() -> Result<(), String> {
     };
     let mut build = Vec::new();
     for p in Platform::ALL.into_iter().filter(|&p| Platform::host() != Some(p)) {
+        let Some(linker) = cross_linker(p) else {
+            println!(
+                "note: not cross-building {} (no cross linker is configured for it)",
+                p.label()
+            );
+            continue;
+        };
         let libdir = std::process::Command::new(&rustc)
             .args(["--print", "target-libdir", "--target", p.triple()])
             .output()
@@ -433,7 +443,6 @@ fn cross_build() -> Result<(), String> {
             .filter(|o| o.status.success())
             .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
         let installed = libdir.is_some_and(|d| std::fs::read_dir(d).is_ok_and(|mut e| e.next().is_some()));
-        let linker = cross_linker(p);
         match (installed, on_path(linker)) {
             (true, true) => build.push(p),
             (installed, linked) => {
@@ -457,15 +466,7 @@ fn cross_build() -> Result<(), String> {
     let mut cmd = std::process::Command::new(cargo);
     cmd.arg("build").arg("--quiet").arg("--manifest-path").arg(&manifest);
     cmd.arg("--target-dir").arg(&target_dir);
-    match profile.as_str() {
-        "debug" => {}
-        "release" => {
-            cmd.arg("--release");
-        }
-        other => {
-            cmd.args(["--profile", other]);
-        }
-    }
+    cmd.args(uam_fmi::package::cargo_profile_args(&profile));
     for p in &build {
         cmd.arg(format!("--target={}", p.triple()));
     }

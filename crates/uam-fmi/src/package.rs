@@ -437,6 +437,17 @@ pub fn target_dir_and_profile() -> io::Result<(PathBuf, String)> {
     }
 }
 
+/// The `cargo build` arguments that select `profile` (a directory name under the target
+/// directory, as [`target_dir_and_profile`] gives it): none for `debug`, `--release`, or
+/// `--profile <name>`.
+pub fn cargo_profile_args(profile: &str) -> Vec<String> {
+    match profile {
+        "debug" => Vec::new(),
+        "release" => vec!["--release".to_owned()],
+        other => vec!["--profile".to_owned(), other.to_owned()],
+    }
+}
+
 /// Finds the cdylib of library `name` for `platform`: the host's with [`locate_cdylib`], any
 /// other in the cross-compilation directory `<target>/<triple>/<profile>/` (`deps/` first)
 /// of the running executable's target directory and profile, where `cargo build --target
@@ -448,11 +459,7 @@ pub fn locate_cdylib_for(name: &str, platform: Platform) -> io::Result<PathBuf> 
     let (target, profile) = target_dir_and_profile()?;
     let dir = target.join(platform.triple()).join(&profile);
     let file = platform.cdylib_file(name);
-    let flag = match profile.as_str() {
-        "debug" => String::new(),
-        "release" => "--release ".to_owned(),
-        other => format!("--profile {other} "),
-    };
+    let flag: String = cargo_profile_args(&profile).iter().map(|a| format!("{a} ")).collect();
     [dir.join("deps").join(&file), dir.join(&file)]
         .into_iter()
         .find(|p| p.is_file())

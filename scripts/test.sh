@@ -41,6 +41,11 @@ part() { # part NAME COMMAND...: runs COMMAND and records how long it took
 report_times() {
     echo "test.sh: time per part"
     printf '%s\n' "${times[@]}"
+    # Disk: a clean run fills several GB of build output; a full disk shows up as a linker
+    # "No space left on device", so the log says what the run used and what was left.
+    echo "test.sh: disk used by the build output, and free"
+    du -sh "${CARGO_TARGET_DIR:-target}"/* fuzz/target 2>/dev/null | sort -h | tail -8 | sed 's/^/    /' || true
+    df -h . | tail -1 | awk '{print "    free: " $4 " of " $2}' || true
 }
 trap report_times EXIT
 

@@ -9,7 +9,7 @@ fn uam() -> Command {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("uam-cli-{}-{name}", std::process::id()));
+    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{name}"));
     let _ = std::fs::remove_dir_all(&d);
     d
 }
@@ -94,7 +94,7 @@ fn bad_input_gives_a_clear_error() {
         .output()
         .unwrap();
     assert!(!o.status.success());
-    let params = std::env::temp_dir().join(format!("uam-cli-{}-bad.json", std::process::id()));
+    let params = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-bad.json");
     std::fs::write(&params, r#"{"vehicle": {"mass": -5}}"#).unwrap();
     let o = uam()
         .args(["run", "helix", "--config", "uam-adaptive", "--plant-params"])

@@ -8,7 +8,7 @@ use uam_sim::runner::{run, RunResult};
 
 /// A fresh, empty directory for one test's output.
 fn out_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("uam-figures-{}-{name}", std::process::id()));
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("figures-{name}"));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d

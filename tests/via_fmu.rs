@@ -8,7 +8,7 @@ use uam_sim::runner::{run, Config, RunSpec};
 
 #[test]
 fn via_fmu_is_bit_identical_with_the_native_run() {
-    let dir = std::env::temp_dir().join(format!("uam-via-fmu-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("via-fmu");
     for (sc, c) in [
         (ScenarioKind::Helix, Config::UamAdaptive),
         (ScenarioKind::Step, Config::UamFixed),

@@ -133,7 +133,8 @@ fn every_function_is_declared_and_documented() {
 /// The header alone compiles as strict C99 and C++17 (and C++11).
 #[test]
 fn header_compiles_as_c99_and_cpp() {
-    let dir = std::env::temp_dir().join(format!("uam-capi-header-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("header");
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("h.h"), generate()).unwrap();
     let src_c = dir.join("t.c");

@@ -197,7 +197,7 @@ fn apply_in_process<M: Fmi2Model>(values: &[(&str, Value)]) -> M {
             .find(|v| v.name == *name)
             .unwrap_or_else(|| panic!("no variable {name}"));
         let r = match (&v.ty, value) {
-            (VarType::Real(r), Value::Num(x)) => (r.set.unwrap())(&mut m, *x),
+            (VarType::Real(r), Value::Num(x)) => r.set.unwrap().apply(&mut m, *x),
             (VarType::Integer(i), Value::Num(x)) => (i.set.unwrap())(&mut m, *x as i32),
             (VarType::Boolean(b), Value::Num(x)) => (b.set.unwrap())(&mut m, *x != 0.0),
             (VarType::String(s), Value::Str(x)) => (s.set.unwrap())(&mut m, &CString::new(x.as_str()).unwrap()),

@@ -44,7 +44,7 @@ use serde::{Deserialize, Serialize};
 use crate::logging::Logger;
 use crate::state_machine::{Function, State};
 use crate::types::*;
-use crate::variables::{find, is_sorted_by_vr, BaseType, RealVar, ScalarVariable, VarType};
+use crate::variables::{find, is_sorted_by_vr, BaseType, RealGet, RealSet, RealVar, ScalarVariable, VarType};
 use crate::{Fmi2Model, StepError, StepOutcome};
 
 /// Relative tolerance for comparing `currentCommunicationPoint` with the instance's time.
@@ -138,16 +138,181 @@ struct FastPaths<M> {
     real_getters: RealGetters<M>,
     /// The setters of the Real variables (`fmi2SetReal`).
     real_setters: RealSetters<M>,
+    /// Plans of the last vr lists `fmi2GetReal` was called with.
+    get_plans: Plans<GetStep<M>>,
+    /// Plans of the last vr lists `fmi2SetReal` was called with.
+    set_plans: Plans<SetStep<M>>,
+}
+
+/// How many vr lists per function a plan is kept for (a master usually sends a few lists,
+/// the same at every step).
+const PLANS: usize = 4;
+
+/// One value of a get plan.
+type GetStep<M> = Fast<fn(&M) -> f64>;
+
+/// One value of a set plan: the interval a value must lie in to be set at once, and how.
+struct SetStep<M> {
+    lo: f64,
+    hi: f64,
+    set: Fast<fn(&mut M, f64) -> Result<(), String>>,
+}
+
+impl<M> Clone for SetStep<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M> Copy for SetStep<M> {}
+
+/// The steps for one vr list, resolved once: the hot path compares the list and runs them.
+/// The buffers are allocated in `fmi2Instantiate`, with room for as many values as the model
+/// has variables, and reused: making a plan never allocates.
+struct Plan<S> {
+    /// Holds a plan (else the slot is free).
+    valid: bool,
+    vrs: Vec<fmi2ValueReference>,
+    steps: Vec<S>,
+    /// The offset of every value, when all of them are fields (`Fast::At`).
+    offsets: Vec<usize>,
+    all_at: bool,
+    /// Every value is accepted as it is (a set plan of inputs without `[min, max]` that accept
+    /// NaN and ±inf: the full check would pass any value).
+    unchecked: bool,
+}
+
+struct Plans<S> {
+    plans: [Plan<S>; PLANS],
+    next: usize,
+}
+
+impl<S: Copy> Plans<S> {
+    /// Room for plans of lists of up to `capacity` value references.
+    fn new(capacity: usize) -> Self {
+        Plans {
+            plans: std::array::from_fn(|_| Plan {
+                valid: false,
+                vrs: Vec::with_capacity(capacity),
+                steps: Vec::with_capacity(capacity),
+                offsets: Vec::with_capacity(capacity),
+                all_at: false,
+                unchecked: false,
+            }),
+            next: 0,
+        }
+    }
+
+    /// The plan for exactly the list `vrs`, else a new one made with `step` and `offset` (see
+    /// [`Self::make`]).
+    #[inline(always)]
+    fn get(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        step: impl Fn(fmi2ValueReference) -> Option<S>,
+        offset: impl Fn(&S) -> Option<usize>,
+        unchecked: impl Fn(&S) -> bool,
+    ) -> Option<&Plan<S>> {
+        let i = match self.plans.iter().position(|p| p.valid && *p.vrs == *vrs) {
+            Some(i) => i,
+            None => self.make(vrs, step, offset, unchecked)?,
+        };
+        Some(&self.plans[i])
+    }
+
+    /// Resolves `vrs` with `step` and keeps the plan in place of the oldest, if every value
+    /// has a hot path (`step` gives `None` for one that has none) and the list fits.
+    #[cold]
+    fn make(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        step: impl Fn(fmi2ValueReference) -> Option<S>,
+        offset: impl Fn(&S) -> Option<usize>,
+        unchecked: impl Fn(&S) -> bool,
+    ) -> Option<usize> {
+        let i = self.next;
+        let plan = &mut self.plans[i];
+        if vrs.is_empty() || vrs.len() > plan.vrs.capacity() || !vrs.iter().all(|&r| step(r).is_some()) {
+            return None;
+        }
+        plan.vrs.clear();
+        plan.vrs.extend_from_slice(vrs);
+        plan.steps.clear();
+        plan.steps.extend(vrs.iter().filter_map(|&r| step(r)));
+        plan.offsets.clear();
+        plan.offsets.extend(plan.steps.iter().filter_map(&offset));
+        plan.all_at = plan.offsets.len() == plan.steps.len();
+        plan.unchecked = plan.steps.iter().all(unchecked);
+        plan.valid = true;
+        self.next = (i + 1) % PLANS;
+        Some(i)
+    }
+}
+
+/// How the hot path reaches a Real variable: an `f64` at a byte offset in the model (a
+/// variable declared with [`ScalarVariable::real_field`] or
+/// [`ScalarVariable::setter_field`]), or the model's function `F`.
+#[derive(Clone, Copy)]
+enum Fast<F> {
+    At(usize),
+    Call(F),
 }
 
 /// Getters of Real variables by value reference.
-type RealGetters<M> = Box<[Option<fn(&M) -> f64>]>;
-
-/// A model's setter of one variable of type `T`.
-type Setter<M, T> = fn(&mut M, T) -> Result<(), String>;
+type RealGetters<M> = Box<[Option<Fast<fn(&M) -> f64>>]>;
 
 /// Setters of Real variables by value reference.
-type RealSetters<M> = Box<[Option<Setter<M, f64>>]>;
+type RealSetters<M> = Box<[Option<Fast<fn(&mut M, f64) -> Result<(), String>>>]>;
+
+/// The byte offset of `place` in `m`, if it lies inside `m` (a field of the model, not a
+/// place behind a pointer) at an `f64`'s alignment.
+fn offset_in<M>(m: &M, place: *const f64) -> Option<usize> {
+    let at = place as usize;
+    let offset = at.checked_sub(m as *const M as usize)?;
+    let fits = offset.checked_add(std::mem::size_of::<f64>())? <= std::mem::size_of::<M>();
+    (fits && at % std::mem::align_of::<f64>() == 0).then_some(offset)
+}
+
+/// The `f64` at byte `offset` of `m`.
+///
+/// # Safety
+/// `offset` must come from [`offset_in`] for the place a [`RealGet::Field`] or
+/// [`RealSet::Field`] returned on a value of `M`: by their contract the same place holds an
+/// `f64` in every value of `M`.
+#[inline(always)]
+unsafe fn read_at<M>(m: &M, offset: usize) -> f64 {
+    // SAFETY: in bounds and aligned (`offset_in`), an `f64` in every value of `M` (contract).
+    unsafe { (m as *const M).cast::<u8>().add(offset).cast::<f64>().read() }
+}
+
+/// Writes the `f64` at byte `offset` of `m`.
+///
+/// # Safety
+/// As for [`read_at`].
+#[inline(always)]
+unsafe fn write_at<M>(m: &mut M, offset: usize, x: f64) {
+    // SAFETY: as in `read_at`; `m` is borrowed mutably for the whole model.
+    unsafe { (m as *mut M).cast::<u8>().add(offset).cast::<f64>().write(x) }
+}
+
+/// The hot paths' getters of the Real variables of `model`'s table.
+fn real_getters<M: Fmi2Model>(model: &M) -> RealGetters<M> {
+    real_by_vr(M::variables(), |r| match r.get {
+        RealGet::Value(get) => Some(Fast::Call(get)),
+        RealGet::Field(field) => offset_in(model, field(model)).map(Fast::At),
+    })
+}
+
+/// The hot paths' setters of the Real variables of `model`'s table (`model` is only used
+/// to find the offsets of the fields).
+fn real_setters<M: Fmi2Model>(model: &mut M) -> RealSetters<M> {
+    real_by_vr(M::variables(), |r| match r.set? {
+        RealSet::Call(set) => Some(Fast::Call(set)),
+        RealSet::Field(field) => {
+            let place: *const f64 = field(model);
+            offset_in(model, place).map(Fast::At)
+        }
+    })
+}
 
 /// Value references above this many entries are left to the variable-table lookup by the
 /// by-value-reference tables (a sparse table would otherwise make a large array).
@@ -167,7 +332,10 @@ fn by_vr_len<M>(table: &[ScalarVariable<M>]) -> usize {
 /// `pick` of each of `table`'s Real variables, indexed by value reference (`None` elsewhere
 /// and where `pick` gives `None`), so that a hot path finds it with one bounds check; value
 /// references beyond [`MAX_BY_VR`] take the table lookup.
-fn real_by_vr<M, F: Copy>(table: &[ScalarVariable<M>], pick: impl Fn(&RealVar<M>) -> Option<F>) -> Box<[Option<F>]> {
+fn real_by_vr<M, F: Copy>(
+    table: &[ScalarVariable<M>],
+    mut pick: impl FnMut(&RealVar<M>) -> Option<F>,
+) -> Box<[Option<F>]> {
     let mut by_vr = vec![None; by_vr_len(table)];
     for v in table {
         if let (Some(slot), VarType::Real(r)) = (by_vr.get_mut(v.value_reference as usize), &v.ty) {
@@ -559,7 +727,7 @@ pub unsafe fn fmi2_instantiate<M: Fmi2Model>(
                 "internal error: the variable table is not sorted by value reference"
             ));
         }
-        let model = match M::instantiate(resource_location.as_deref()) {
+        let mut model = match M::instantiate(resource_location.as_deref()) {
             Ok(model) => model,
             Err(e) => return refuse(format_args!("the model could not be instantiated: {e}")),
         };
@@ -570,6 +738,14 @@ pub unsafe fn fmi2_instantiate<M: Fmi2Model>(
                 logging_on != FMI2_FALSE
             )
         });
+        // The fields' offsets are the same in the boxed model (a move keeps the layout).
+        let fast = FastPaths {
+            inputs: InputChecks::new(M::variables()),
+            real_getters: real_getters(&model),
+            real_setters: real_setters(&mut model),
+            get_plans: Plans::new(M::variables().len()),
+            set_plans: Plans::new(M::variables().len()),
+        };
         let instance = Box::new(Instance {
             magic: instance_magic::<M>(),
             progress: Progress::new(),
@@ -577,11 +753,7 @@ pub unsafe fn fmi2_instantiate<M: Fmi2Model>(
             logger,
             resource_location,
             saved: Vec::new(),
-            fast: FastPaths {
-                inputs: InputChecks::new(M::variables()),
-                real_getters: real_by_vr(M::variables(), |r| Some(r.get)),
-                real_setters: real_by_vr(M::variables(), |r| r.set),
-            },
+            fast,
         });
         Box::into_raw(instance).cast()
     }));
@@ -807,8 +979,9 @@ unsafe fn get_values<M: Fmi2Model, T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    fast: impl Fn(&FastPaths<M>, fmi2ValueReference) -> Option<fn(&M) -> T>,
+    fast: impl Fn(&FastPaths<M>, &M, fmi2ValueReference) -> Option<T>,
     read: impl Fn(&VarType<M>, &M) -> Option<T>,
+    planned: impl FnOnce(&mut FastPaths<M>, &M, &[fmi2ValueReference], &mut [T]) -> bool,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -821,10 +994,13 @@ unsafe fn get_values<M: Fmi2Model, T>(
                 Ok(v) => v,
                 Err(status) => return status,
             };
+            if planned(&mut inst.fast, &inst.model, vrs, values) {
+                return fmi2Status::OK;
+            }
             let table = M::variables();
             for (&r, out) in vrs.iter().zip(values.iter_mut()) {
-                if let Some(get) = fast(&inst.fast, r) {
-                    *out = get(&inst.model);
+                if let Some(x) = fast(&inst.fast, &inst.model, r) {
+                    *out = x;
                     continue;
                 }
                 let var = match lookup(&inst.logger, f, table, r, ty) {
@@ -860,10 +1036,42 @@ pub unsafe fn fmi2_get_real<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |fast, r| fast.real_getters.get(r as usize).copied().flatten(),
+            |fast, m, r| match fast.real_getters.get(r as usize).copied().flatten()? {
+                // SAFETY: the offset of a `real_field` (`real_getters`).
+                Fast::At(offset) => Some(read_at(m, offset)),
+                Fast::Call(get) => Some(get(m)),
+            },
             |ty, m| match ty {
-                VarType::Real(r) => Some((r.get)(m)),
+                VarType::Real(r) => Some(r.get.read(m)),
                 _ => None,
+            },
+            |fast, m, vrs, values| {
+                let getters = &fast.real_getters;
+                let at = |s: &GetStep<M>| match *s {
+                    Fast::At(offset) => Some(offset),
+                    Fast::Call(_) => None,
+                };
+                let Some(plan) = fast
+                    .get_plans
+                    .get(vrs, |r| getters.get(r as usize).copied().flatten(), at, |_| false)
+                else {
+                    return false;
+                };
+                if plan.all_at {
+                    for (&offset, out) in plan.offsets.iter().zip(values) {
+                        // SAFETY: the offset of a `real_field` (`real_getters`).
+                        *out = read_at(m, offset);
+                    }
+                    return true;
+                }
+                for (step, out) in plan.steps.iter().zip(values) {
+                    *out = match *step {
+                        // SAFETY: the offset of a `real_field` (`real_getters`).
+                        Fast::At(offset) => read_at(m, offset),
+                        Fast::Call(get) => get(m),
+                    };
+                }
+                true
             },
         )
     }
@@ -888,11 +1096,12 @@ pub unsafe fn fmi2_get_integer<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |_, _| None,
+            |_, _, _| None,
             |ty, m| match ty {
                 VarType::Integer(i) => Some((i.get)(m)),
                 _ => None,
             },
+            |_, _, _, _| false,
         )
     }
 }
@@ -916,11 +1125,12 @@ pub unsafe fn fmi2_get_boolean<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |_, _| None,
+            |_, _, _| None,
             |ty, m| match ty {
                 VarType::Boolean(b) => Some(if (b.get)(m) { FMI2_TRUE } else { FMI2_FALSE }),
                 _ => None,
             },
+            |_, _, _, _| false,
         )
     }
 }
@@ -945,11 +1155,12 @@ pub unsafe fn fmi2_get_string<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |_, _| None,
+            |_, _, _| None,
             |ty, m| match ty {
                 VarType::String(s) => Some((s.get)(m).as_ptr()),
                 _ => None,
             },
+            |_, _, _, _| false,
         )
     }
 }
@@ -978,9 +1189,10 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
     nvr: usize,
     value: *const T,
     valid: impl Fn(T) -> Option<f64>,
-    fast_set: impl Fn(&FastPaths<M>, fmi2ValueReference) -> Option<Setter<M, T>>,
+    fast_set: impl Fn(&FastPaths<M>, &mut M, fmi2ValueReference, T) -> Option<Result<(), String>>,
     check: impl Fn(&VarType<M>, T) -> Result<(), String>,
     apply: impl Fn(&VarType<M>, &mut M, T) -> Result<(), String>,
+    planned: impl FnOnce(&mut FastPaths<M>, &mut M, State, &[fmi2ValueReference], &[T]) -> Planned,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -995,6 +1207,11 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
             };
             let table = M::variables();
             let state = inst.progress.state;
+            match planned(&mut inst.fast, &mut inst.model, state, vrs, values) {
+                Planned::Done => return fmi2Status::OK,
+                Planned::Failed(r, why) => return set_failed(&inst.logger, f, table, r, &why),
+                Planned::No => {}
+            }
             let inputs_settable = state.accepts_inputs();
             for (&r, &x) in vrs.iter().zip(values) {
                 let fast = match valid(x) {
@@ -1009,8 +1226,8 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
                 }
             }
             for (&r, &x) in vrs.iter().zip(values) {
-                let result = match fast_set(&inst.fast, r) {
-                    Some(set) => set(&mut inst.model, x),
+                let result = match fast_set(&inst.fast, &mut inst.model, r, x) {
+                    Some(result) => result,
                     None => match find(table, r) {
                         Some(var) => apply(&var.ty, &mut inst.model, x),
                         None => return fmi2Status::Error,
@@ -1023,6 +1240,16 @@ unsafe fn set_values<M: Fmi2Model, T: Copy>(
             fmi2Status::OK
         })
     }
+}
+
+/// What a set plan did.
+enum Planned {
+    /// Every value was checked and set.
+    Done,
+    /// The model's setter refused the value of this vr (after the values before it were set).
+    Failed(fmi2ValueReference, String),
+    /// Nothing was set: no plan for this list, or a value needs the full check.
+    No,
 }
 
 /// The full check of one value for `fmi2Set*` (the slow path: parameters, start values, and
@@ -1093,7 +1320,14 @@ pub unsafe fn fmi2_set_real<M: Fmi2Model>(
             nvr,
             value,
             Some,
-            |fast, r| fast.real_setters.get(r as usize).copied().flatten(),
+            |fast, m, r, x| match fast.real_setters.get(r as usize).copied().flatten()? {
+                Fast::At(offset) => {
+                    // SAFETY: the offset of a `setter_field` (`real_setters`).
+                    write_at(m, offset, x);
+                    Some(Ok(()))
+                }
+                Fast::Call(set) => Some(set(m, x)),
+            },
             |ty, x| match ty {
                 VarType::Real(r) => {
                     if !x.is_finite() && !r.accepts_non_finite {
@@ -1107,8 +1341,54 @@ pub unsafe fn fmi2_set_real<M: Fmi2Model>(
                 _ => Err("not a Real variable".to_owned()),
             },
             |ty, m, x| match ty {
-                VarType::Real(r) => r.set.map_or_else(|| Err("read-only".to_owned()), |set| set(m, x)),
+                VarType::Real(r) => r.set.map_or_else(|| Err("read-only".to_owned()), |set| set.apply(m, x)),
                 _ => Err("not a Real variable".to_owned()),
+            },
+            |fast, m, state, vrs, values| {
+                if !state.accepts_inputs() {
+                    return Planned::No;
+                }
+                let (inputs, setters) = (&fast.inputs, &fast.real_setters);
+                let step = |r: fmi2ValueReference| {
+                    let check = inputs.0.get(r as usize)?;
+                    let set = setters.get(r as usize).copied().flatten()?;
+                    (check.base == Some(BaseType::Real)).then_some(SetStep {
+                        lo: check.lo,
+                        hi: check.hi,
+                        set,
+                    })
+                };
+                let at = |s: &SetStep<M>| match s.set {
+                    Fast::At(offset) => Some(offset),
+                    Fast::Call(_) => None,
+                };
+                let free = |s: &SetStep<M>| s.lo == f64::NEG_INFINITY && s.hi == f64::INFINITY;
+                let Some(plan) = fast.set_plans.get(vrs, step, at, free) else {
+                    return Planned::No;
+                };
+                let steps = &plan.steps;
+                if !plan.unchecked && !steps.iter().zip(values).all(|(s, &x)| x >= s.lo && x <= s.hi) {
+                    return Planned::No;
+                }
+                if plan.all_at {
+                    for (&offset, &x) in plan.offsets.iter().zip(values) {
+                        // SAFETY: the offset of a `setter_field` (`real_setters`).
+                        write_at(m, offset, x);
+                    }
+                    return Planned::Done;
+                }
+                for ((s, &x), &r) in steps.iter().zip(values).zip(vrs) {
+                    match s.set {
+                        // SAFETY: the offset of a `setter_field` (`real_setters`).
+                        Fast::At(offset) => write_at(m, offset, x),
+                        Fast::Call(set) => {
+                            if let Err(why) = set(m, x) {
+                                return Planned::Failed(r, why);
+                            }
+                        }
+                    }
+                }
+                Planned::Done
             },
         )
     }
@@ -1134,7 +1414,7 @@ pub unsafe fn fmi2_set_integer<M: Fmi2Model>(
             nvr,
             value,
             |x| Some(f64::from(x)),
-            |_, _| None,
+            |_, _, _, _| None,
             |ty, x| match ty {
                 VarType::Integer(i) => {
                     if i.min.is_some_and(|lo| x < lo) || i.max.is_some_and(|hi| x > hi) {
@@ -1149,6 +1429,7 @@ pub unsafe fn fmi2_set_integer<M: Fmi2Model>(
                 VarType::Integer(i) => i.set.map_or_else(|| Err("read-only".to_owned()), |set| set(m, x)),
                 _ => Err("not an Integer variable".to_owned()),
             },
+            |_, _, _, _, _| Planned::No,
         )
     }
 }
@@ -1173,7 +1454,7 @@ pub unsafe fn fmi2_set_boolean<M: Fmi2Model>(
             nvr,
             value,
             |_| Some(0.0),
-            |_, _| None,
+            |_, _, _, _| None,
             |ty, _| match ty {
                 VarType::Boolean(_) => Ok(()),
                 _ => Err("not a Boolean variable".to_owned()),
@@ -1184,6 +1465,7 @@ pub unsafe fn fmi2_set_boolean<M: Fmi2Model>(
                     .map_or_else(|| Err("read-only".to_owned()), |set| set(m, x != FMI2_FALSE)),
                 _ => Err("not a Boolean variable".to_owned()),
             },
+            |_, _, _, _, _| Planned::No,
         )
     }
 }
@@ -1208,7 +1490,7 @@ pub unsafe fn fmi2_set_string<M: Fmi2Model>(
             nvr,
             value,
             |x| matches!(opt_str(x), Some(Ok(_))).then_some(0.0),
-            |_, _| None,
+            |_, _, _, _| None,
             |ty, x| match ty {
                 VarType::String(_) => match opt_str(x) {
                     None => Err("the string is NULL".to_owned()),
@@ -1224,6 +1506,7 @@ pub unsafe fn fmi2_set_string<M: Fmi2Model>(
                 }
                 _ => Err("not a String variable".to_owned()),
             },
+            |_, _, _, _, _| Planned::No,
         )
     }
 }

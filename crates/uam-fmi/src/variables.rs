@@ -171,12 +171,70 @@ pub type BooleanSetter<M> = fn(&mut M, bool) -> Result<(), String>;
 /// Setter of a String variable (the harness has checked it is UTF-8).
 pub type StringSetter<M> = fn(&mut M, &CStr) -> Result<(), String>;
 
+/// How a Real variable is read.
+pub enum RealGet<M: 'static> {
+    /// A function computes the value.
+    Value(fn(&M) -> f64),
+    /// The value is an `f64` place of the model ([`ScalarVariable::real_field`]): the
+    /// `fmi2GetReal` hot path reads it at its offset in the model, without a call.
+    Field(fn(&M) -> &f64),
+}
+
+impl<M> Clone for RealGet<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M> Copy for RealGet<M> {}
+
+impl<M> RealGet<M> {
+    /// The value in `m`.
+    #[inline]
+    pub fn read(&self, m: &M) -> f64 {
+        match self {
+            RealGet::Value(get) => get(m),
+            RealGet::Field(field) => *field(m),
+        }
+    }
+}
+
+/// How a Real variable is written.
+pub enum RealSet<M: 'static> {
+    /// A function takes the value (and may refuse it or do more).
+    Call(RealSetter<M>),
+    /// The value is stored in an `f64` place of the model and nothing else happens
+    /// ([`ScalarVariable::setter_field`]): the `fmi2SetReal` hot path writes it at its offset
+    /// in the model, without a call.
+    Field(fn(&mut M) -> &mut f64),
+}
+
+impl<M> Clone for RealSet<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M> Copy for RealSet<M> {}
+
+impl<M> RealSet<M> {
+    /// Writes `x` into `m`.
+    #[inline]
+    pub fn apply(&self, m: &mut M, x: f64) -> Result<(), String> {
+        match self {
+            RealSet::Call(set) => set(m, x),
+            RealSet::Field(field) => {
+                *field(m) = x;
+                Ok(())
+            }
+        }
+    }
+}
+
 /// Type-specific part of a Real variable (`<Real>` element).
 pub struct RealVar<M: 'static> {
     /// Reads the value.
-    pub get: fn(&M) -> f64,
+    pub get: RealGet<M>,
     /// Writes the value; `None` for read-only variables.
-    pub set: Option<RealSetter<M>>,
+    pub set: Option<RealSet<M>>,
     /// `start`.
     pub start: Option<f64>,
     /// `unit`: the name of one of [`Fmi2Model::units`].
@@ -352,6 +410,23 @@ impl<M: 'static> ScalarVariable<M> {
 
     /// A Real variable, initially `local` and `continuous`.
     pub const fn real(value_reference: u32, name: &'static str, get: fn(&M) -> f64) -> Self {
+        Self::real_with(value_reference, name, RealGet::Value(get))
+    }
+
+    /// A Real variable stored in an `f64` place of the model, which `field` returns, initially
+    /// `local` and `continuous`. `fmi2GetReal` reads it at its offset in the model (found once
+    /// per instance from `field`), without calling a function.
+    ///
+    /// # Safety
+    /// `field` must return the same `f64` place in every value of `M`: a path of struct
+    /// fields and array elements at constant indices inside `M`, never through an enum or
+    /// union payload (whose layout changes with the value). A place outside `M` (behind a
+    /// `Box`, say) is allowed: the harness then calls `field`.
+    pub const unsafe fn real_field(value_reference: u32, name: &'static str, field: fn(&M) -> &f64) -> Self {
+        Self::real_with(value_reference, name, RealGet::Field(field))
+    }
+
+    const fn real_with(value_reference: u32, name: &'static str, get: RealGet<M>) -> Self {
         let ty = VarType::Real(RealVar {
             get,
             set: None,
@@ -452,6 +527,21 @@ impl<M: 'static> ScalarVariable<M> {
 
     /// Setter of a Real variable.
     pub const fn setter(self, set: RealSetter<M>) -> Self {
+        self.real_setter(RealSet::Call(set))
+    }
+
+    /// A Real variable whose setter only stores the value in the `f64` place of the model that
+    /// `field` returns: `fmi2SetReal` writes it at its offset in the model (found once per
+    /// instance), without calling a function.
+    ///
+    /// # Safety
+    /// As for [`Self::real_field`]: `field` must return the same `f64` place in every value
+    /// of `M`, never inside an enum or union payload.
+    pub const unsafe fn setter_field(self, field: fn(&mut M) -> &mut f64) -> Self {
+        self.real_setter(RealSet::Field(field))
+    }
+
+    const fn real_setter(self, set: RealSet<M>) -> Self {
         match self.ty {
             VarType::Real(r) => Self {
                 ty: VarType::Real(RealVar { set: Some(set), ..r }),
@@ -990,7 +1080,7 @@ pub fn table_problems<M: Fmi2Model>() -> Vec<String> {
                     }
                 }
                 if let (Ok(m), Some(s)) = (&reference, r.start) {
-                    let actual = (r.get)(m);
+                    let actual = r.get.read(m);
                     if actual.to_bits() != s.to_bits() {
                         p(format!(
                             "{n:?}: declared start {s:?} but the instantiated model has {actual:?}"

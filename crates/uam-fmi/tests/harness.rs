@@ -550,7 +550,7 @@ fn fast_paths_agree_with_the_variable_table() {
         match table.iter().find(|v| v.value_reference == vr).map(|v| &v.ty) {
             Some(uam_fmi::variables::VarType::Real(r)) => {
                 assert_eq!(status, fmi2Status::OK, "fmi2GetReal vr {vr}");
-                assert_eq!(got, (r.get)(&Ranged::instantiate(None).unwrap()), "vr {vr}");
+                assert_eq!(got, r.get.read(&Ranged::instantiate(None).unwrap()), "vr {vr}");
             }
             _ => assert_eq!(status, fmi2Status::Error, "fmi2GetReal vr {vr}"),
         }
@@ -584,4 +584,162 @@ fn values_are_applied_in_order_per_instance() {
         ffi::fmi2_free_instance::<Ranged>(a);
         ffi::fmi2_free_instance::<Ranged>(b);
     }
+}
+
+/// A model with Real variables stored in its fields ([`ScalarVariable::real_field`],
+/// [`ScalarVariable::setter_field`]) beside ones behind functions, for the per-call plans of
+/// `fmi2SetReal`/`fmi2GetReal` (keyed on the vr list) and the offsets they use.
+#[derive(Clone, Serialize, Deserialize)]
+struct Fielded {
+    a: [f64; 3],
+    inner: Inner,
+}
+
+#[derive(Clone, Serialize, Deserialize)]
+struct Inner {
+    k: f64,
+    y: f64,
+}
+
+type F = ScalarVariable<Fielded>;
+
+// SAFETY: every place is a path of struct fields and constant indices into `Fielded`.
+static FIELDED_VARIABLES: [F; 6] = unsafe {
+    [
+        F::real_field(0, "u0", |m| &m.a[0])
+            .setter_field(|m| &mut m.a[0])
+            .input()
+            .accept_non_finite()
+            .start(0.0),
+        F::real_field(1, "u1", |m| &m.a[1])
+            .setter_field(|m| &mut m.a[1])
+            .input()
+            .start(0.0)
+            .min(-1.0)
+            .max(1.0),
+        F::real(2, "u2", |m| m.a[2])
+            .setter(|m, v| {
+                m.a[2] = v;
+                Ok(())
+            })
+            .input()
+            .start(0.0),
+        F::real_field(3, "y", |m| &m.inner.y).output(),
+        F::real(4, "sum", |m| m.a.iter().sum()).output(),
+        F::real_field(5, "k", |m| &m.inner.k)
+            .setter_field(|m| &mut m.inner.k)
+            .parameter()
+            .tunable()
+            .start(1.0),
+    ]
+};
+
+impl Fmi2Model for Fielded {
+    const MODEL_NAME: &'static str = "Fielded";
+    const MODEL_IDENTIFIER: &'static str = "fielded";
+    const GUID: &'static str = "{fielded-guid}";
+    const DESCRIPTION: &'static str = "Variables in fields";
+
+    fn variables() -> &'static [F] {
+        &FIELDED_VARIABLES
+    }
+
+    fn instantiate(_: Option<&str>) -> Result<Self, String> {
+        Ok(Fielded {
+            a: [0.0; 3],
+            inner: Inner { k: 1.0, y: 0.0 },
+        })
+    }
+
+    fn do_step(&mut self, _: f64, _: f64, _: &Logger) -> Result<StepOutcome, StepError> {
+        self.inner.y = self.inner.k * self.a.iter().sum::<f64>();
+        Ok(StepOutcome::Completed)
+    }
+}
+
+fn fielded() -> fmi2Component {
+    let guid = CString::new(Fielded::GUID).unwrap();
+    let c = unsafe {
+        ffi::fmi2_instantiate::<Fielded>(
+            c"fielded".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            ptr::null(),
+            &NO_LOGGER,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(ffi::fmi2_enter_initialization_mode::<Fielded>(c), fmi2Status::OK);
+        assert_eq!(ffi::fmi2_exit_initialization_mode::<Fielded>(c), fmi2Status::OK);
+    }
+    c
+}
+
+fn set(c: fmi2Component, vrs: &[u32], x: &[f64]) -> fmi2Status {
+    assert_eq!(vrs.len(), x.len());
+    unsafe { ffi::fmi2_set_real::<Fielded>(c, vrs.as_ptr(), vrs.len(), x.as_ptr()) }
+}
+
+fn get(c: fmi2Component, vrs: &[u32]) -> Vec<f64> {
+    let mut x = vec![f64::NAN; vrs.len()];
+    let status = unsafe { ffi::fmi2_get_real::<Fielded>(c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) };
+    assert_eq!(status, fmi2Status::OK, "fmi2GetReal {vrs:?}");
+    x
+}
+
+/// The plans of `fmi2SetReal`/`fmi2GetReal` give what the variable table says for every list,
+/// also when the lists change, repeat, outnumber the kept plans, hold duplicates or are longer
+/// than the table; a refused value in a planned list changes nothing; an input that takes any
+/// value (no bounds, NaN accepted) takes NaN; fields are read and written at their offsets.
+#[test]
+fn plans_follow_the_vr_lists() {
+    let c = fielded();
+    assert_eq!(set(c, &[0, 1], &[1.0, 0.5]), fmi2Status::OK);
+    assert_eq!(set(c, &[0, 1], &[2.0, 0.25]), fmi2Status::OK);
+    assert_eq!(get(c, &[0, 1, 2, 5]), [2.0, 0.25, 0.0, 1.0]);
+    // More lists than plans are kept, each seen several times, in a changing order.
+    let lists: [&[u32]; 6] = [&[0], &[1], &[2], &[0, 2], &[2, 1, 0], &[5, 0]];
+    for i in 0..(if cfg!(miri) { 8 } else { 30 }) {
+        let vrs = lists[(i * 7) % lists.len()];
+        let x: Vec<f64> = vrs.iter().map(|&r| f64::from(r) * 0.125 + i as f64 * 0.01).collect();
+        assert_eq!(set(c, vrs, &x), fmi2Status::OK, "{vrs:?}");
+        assert_eq!(get(c, vrs), x, "{vrs:?}");
+        assert_eq!(get(c, &[4])[0], get(c, &[0, 1, 2]).iter().sum::<f64>());
+    }
+    // Duplicates: the last value wins, with a plan and past the table's length (no plan).
+    assert_eq!(set(c, &[0, 0], &[0.75, 0.5]), fmi2Status::OK);
+    assert_eq!(get(c, &[0]), [0.5]);
+    let long = [1u32; 9];
+    let x: Vec<f64> = (0..9).map(|i| f64::from(i) * 0.1).collect();
+    assert_eq!(set(c, &long, &x), fmi2Status::OK);
+    assert_eq!(get(c, &long), [0.8; 9]);
+    // A step: the output field follows.
+    assert_eq!(set(c, &[0, 1, 2, 5], &[1.0, 0.5, 0.25, 1.0]), fmi2Status::OK);
+    assert_eq!(
+        unsafe { ffi::fmi2_do_step::<Fielded>(c, 0.0, 0.1, FMI2_TRUE) },
+        fmi2Status::OK
+    );
+    assert_eq!(get(c, &[3, 4]), [1.75, 1.75]);
+    // NaN on the input that takes anything (its plan checks nothing), on a planned list.
+    assert_eq!(set(c, &[0, 2], &[3.0, 1.0]), fmi2Status::OK);
+    assert_eq!(set(c, &[0, 2], &[5.0, f64::NAN]), fmi2Status::Error, "u2 refuses NaN");
+    assert_eq!(get(c, &[0, 2]), [3.0, 1.0], "a refused call changes nothing");
+    unsafe { ffi::fmi2_free_instance::<Fielded>(c) };
+    let c = fielded();
+    assert_eq!(set(c, &[0], &[1.0]), fmi2Status::OK);
+    assert_eq!(set(c, &[0], &[f64::NAN]), fmi2Status::OK);
+    assert!(get(c, &[0])[0].is_nan());
+    // Out of [min, max] on a planned list: refused, nothing of the call applied.
+    assert_eq!(set(c, &[0, 1], &[2.0, 0.5]), fmi2Status::OK);
+    assert_eq!(set(c, &[0, 1], &[4.0, 1.5]), fmi2Status::Error);
+    assert_eq!(get(c, &[0, 1]), [2.0, 0.5]);
+    unsafe { ffi::fmi2_free_instance::<Fielded>(c) };
+}
+
+#[test]
+fn fielded_model_table_is_valid() {
+    assert_eq!(table_problems::<Fielded>(), Vec::<String>::new());
 }

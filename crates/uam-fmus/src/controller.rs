@@ -8,12 +8,13 @@ use serde::{Deserialize, Serialize};
 use uam_core::adaptive::{EffectivenessLaw, KalmanParams, KfPreset, LawKind};
 use uam_core::controller::{Controller, ControllerOutput, ControllerParams, Health, Measurements, Reference};
 use uam_core::math::G0;
-use uam_core::mixer::{control_from_actuators, Actuators, Vector5};
+use uam_core::mixer::{control_from_actuators, Vector5};
 use uam_core::ports as p;
 use uam_fmi::variables::VarType;
 use uam_fmi::{Causality, Fmi2Model, Logger, ScalarVariable, StepError, StepOutcome, UnitDef};
 
 use crate::units::{self, g_inv_unit};
+use crate::{actuator, actuator_mut};
 
 /// `kf_preset`: 0 = the default (normalised) Kalman tuning, 1 = the paper's raw values, 2 = the
 /// `adaptation.kalman` section of `params_json`.
@@ -124,16 +125,18 @@ fn initial_output(c: &Controller) -> ControllerOutput {
 
 type C = ControllerFmu;
 type V = ScalarVariable<C>;
-type Setter = fn(&mut C, f64) -> Result<(), String>;
+/// The `f64` place of a Real variable (a field path: see [`ScalarVariable::real_field`]).
+type Field = fn(&C) -> &f64;
+/// The same place, to write an input into ([`ScalarVariable::setter_field`]).
+type FieldMut = fn(&mut C) -> &mut f64;
 
 macro_rules! array_input {
     ($get:ident, $set:ident, $a:ident . $b:ident) => {
-        fn $get<const I: usize>(m: &C) -> f64 {
-            m.$a.$b[I]
+        fn $get<const I: usize>(m: &C) -> &f64 {
+            &m.$a.$b[I]
         }
-        fn $set<const I: usize>(m: &mut C, v: f64) -> Result<(), String> {
-            m.$a.$b[I] = v;
-            Ok(())
+        fn $set<const I: usize>(m: &mut C) -> &mut f64 {
+            &mut m.$a.$b[I]
         }
     };
 }
@@ -147,51 +150,73 @@ array_input!(ref_p, set_ref_p, reference.p_enu);
 array_input!(ref_v, set_ref_v, reference.v_enu_ff);
 array_input!(ref_a, set_ref_a, reference.a_enu_ff);
 
-fn act<const I: usize>(m: &C) -> f64 {
-    m.meas.actuators.to_array()[I]
+fn act<const I: usize>(m: &C) -> &f64 {
+    actuator::<I>(&m.meas.actuators)
 }
-fn set_act<const I: usize>(m: &mut C, v: f64) -> Result<(), String> {
-    let mut a = m.meas.actuators.to_array();
-    a[I] = v;
-    m.meas.actuators = Actuators::from_array(a);
-    Ok(())
+fn set_act<const I: usize>(m: &mut C) -> &mut f64 {
+    actuator_mut::<I>(&mut m.meas.actuators)
 }
-fn cmd<const I: usize>(m: &C) -> f64 {
-    m.out.actuator_cmd.to_array()[I]
+fn cmd<const I: usize>(m: &C) -> &f64 {
+    actuator::<I>(&m.out.actuator_cmd)
 }
-fn acc_cmd<const I: usize>(m: &C) -> f64 {
-    m.out.acc_cmd[I]
+fn acc_cmd<const I: usize>(m: &C) -> &f64 {
+    &m.out.acc_cmd[I]
 }
-fn acc<const I: usize>(m: &C) -> f64 {
-    m.out.acc_filtered[I]
+fn acc<const I: usize>(m: &C) -> &f64 {
+    &m.out.acc_filtered[I]
 }
-fn k_hat<const I: usize>(m: &C) -> f64 {
-    m.out.k_hat[I]
+fn k_hat<const I: usize>(m: &C) -> &f64 {
+    &m.out.k_hat[I]
 }
-fn g_hat<const I: usize, const J: usize>(m: &C) -> f64 {
-    m.out.g_inv_hat[(I, J)]
+fn g_hat<const I: usize, const J: usize>(m: &C) -> &f64 {
+    &m.out.g_inv_hat[(I, J)]
 }
 
-/// A Real input. NaN/inf are accepted (held and flagged by the controller, see design.md).
-const fn input(vr: u32, name: &'static str, get: fn(&C) -> f64, set: Setter, unit: &'static str, d: &'static str) -> V {
-    V::real(vr, name, get)
+/// A Real input, read and written at its place `get`/`set` in the model. NaN/inf are accepted
+/// (held and flagged by the controller, see design.md).
+///
+/// # Safety
+/// `get` and `set` are field paths into `ControllerFmu` ([`ScalarVariable::real_field`]).
+const unsafe fn input(
+    vr: u32,
+    name: &'static str,
+    get: Field,
+    set: FieldMut,
+    unit: &'static str,
+    d: &'static str,
+) -> V {
+    // SAFETY: forwarded to the caller.
+    unsafe { V::real_field(vr, name, get).setter_field(set) }
         .input()
-        .setter(set)
         .accept_non_finite()
         .start(0.0)
         .unit(unit)
         .description(d)
 }
-const fn output(vr: u32, name: &'static str, get: fn(&C) -> f64, unit: &'static str, d: &'static str) -> V {
-    V::real(vr, name, get).output().unit(unit).description(d)
+/// A Real output read at its place `get` in the model.
+///
+/// # Safety
+/// `get` is a field path into `ControllerFmu` ([`ScalarVariable::real_field`]).
+const unsafe fn output(vr: u32, name: &'static str, get: Field, unit: &'static str, d: &'static str) -> V {
+    // SAFETY: forwarded to the caller.
+    unsafe { V::real_field(vr, name, get) }
+        .output()
+        .unit(unit)
+        .description(d)
 }
-const fn weight(vr: u32, i: usize, get: fn(&C) -> f64) -> V {
-    V::real(vr, p::K_HAT[i], get).output().description(
+/// # Safety
+/// As for [`output`].
+const unsafe fn weight(vr: u32, i: usize, get: Field) -> V {
+    // SAFETY: forwarded to the caller.
+    unsafe { V::real_field(vr, p::K_HAT[i], get) }.output().description(
         "Adaptive weight of the Kalman law (paper eq. 20-23), Ghat_inv = K_hat o G_ini_inv; 1 for the fixed law",
     )
 }
-const fn g_hat_var(vr: u32, i: usize, j: usize, get: fn(&C) -> f64) -> V {
-    V::real(vr, p::G_HAT_INV[i][j], get)
+/// # Safety
+/// As for [`output`].
+const unsafe fn g_hat_var(vr: u32, i: usize, j: usize, get: Field) -> V {
+    // SAFETY: forwarded to the caller.
+    unsafe { V::real_field(vr, p::G_HAT_INV[i][j], get) }
         .output()
         .unit(g_inv_unit(j))
         .description("Element (row, column in the name) of the estimated control effectiveness inverse Ghat_inv (eq. 21) used for this command")
@@ -234,8 +259,11 @@ pub mod vr {
 
 /// The variable table of `UamController`: the single declaration of every variable.
 /// Value reference = index.
+// SAFETY (the `unsafe` helpers `input`, `output`, `weight`, `g_hat_var`): every place passed to
+// them is a path of struct fields and constant indices into `ControllerFmu` (`meas`,
+// `reference`, `out`: plain structs, nalgebra vectors and matrices stored inline).
 #[rustfmt::skip]
-pub static VARIABLES: [V; 103] = [
+pub static VARIABLES: [V; 103] = unsafe { [
     // Inputs: sensors (same names as the plant's outputs).
     input(0, p::SENS_GYRO[0], gyro::<0>, set_gyro::<0>, "rad/s", GYRO),
     input(1, p::SENS_GYRO[1], gyro::<1>, set_gyro::<1>, "rad/s", GYRO),
@@ -269,9 +297,9 @@ pub static VARIABLES: [V; 103] = [
     input(24, p::REF_P[0], ref_p::<0>, set_ref_p::<0>, "m", REF_P),
     input(25, p::REF_P[1], ref_p::<1>, set_ref_p::<1>, "m", REF_P),
     input(26, p::REF_P[2], ref_p::<2>, set_ref_p::<2>, "m", REF_P),
-    input(27, p::REF_THETA, |m| m.reference.theta, |m, v| { m.reference.theta = v; Ok(()) }, "rad",
+    input(27, p::REF_THETA, |m| &m.reference.theta, |m| &mut m.reference.theta, "rad",
         "Pitch command theta (negative = nose up)"),
-    input(28, p::REF_PSI, |m| m.reference.psi, |m, v| { m.reference.psi = v; Ok(()) }, "rad",
+    input(28, p::REF_PSI, |m| &m.reference.psi, |m| &mut m.reference.psi, "rad",
         "Yaw command psi (any value, the error is wrapped; psi = 0 is nose East)"),
     input(29, p::REF_V[0], ref_v::<0>, set_ref_v::<0>, "m/s", REF_V),
     input(30, p::REF_V[1], ref_v::<1>, set_ref_v::<1>, "m/s", REF_V),
@@ -296,7 +324,7 @@ pub static VARIABLES: [V; 103] = [
     output(47, p::CTRL_ACC[2], acc::<2>, "rad/s2", ACC),
     output(48, p::CTRL_ACC[3], acc::<3>, "m/s2", ACC),
     output(49, p::CTRL_ACC[4], acc::<4>, "m/s2", ACC),
-    output(50, p::CTRL_PHI_CMD, |m| m.out.phi_cmd, "rad", "Roll command from the position loop (lateral motion by roll)"),
+    output(50, p::CTRL_PHI_CMD, |m| &m.out.phi_cmd, "rad", "Roll command from the position loop (lateral motion by roll)"),
     V::integer(51, p::CTRL_HEALTH, |m| m.out.health.bits() as i32)
         .output()
         .description("Health bit set: 1 invalid input (NaN/inf: last command held, filters and law frozen), \
@@ -304,7 +332,7 @@ pub static VARIABLES: [V; 103] = [
                       applied, 64 a weight (or the payload-mass estimate) on its bound, 128 joint encoders invalid \
                       (the model law keeps its estimate), 256 implausible input (finite but outside the \
                       plausibility limits; set with 1)"),
-    output(vr::PAYLOAD_MASS_HAT, p::CTRL_PAYLOAD_MASS_HAT, |m| m.out.payload_mass_hat, "kg",
+    output(vr::PAYLOAD_MASS_HAT, p::CTRL_PAYLOAD_MASS_HAT, |m| &m.out.payload_mass_hat, "kg",
         "Payload mass estimated by the law (model law: weighted least squares on Newton's law of the whole \
          system, projected onto [0, m_max]); 0 for laws that estimate none"),
     // Outputs: the 16 weights and Ghat_inv.
@@ -420,7 +448,7 @@ pub static VARIABLES: [V; 103] = [
         .calculated_parameter()
         .unit("s")
         .description("Controller sample period T: every communication step must be a whole multiple of it"),
-];
+] };
 
 /// The description attribute of `UamController`.
 pub const DESCRIPTION: &str = "Adaptive INDI^2 + PD controller of the Navig8 tilt-rotor UAM (Park et al. 2024): \
@@ -504,7 +532,7 @@ impl ControllerFmu {
         let bad: Vec<&str> = VARIABLES
             .iter()
             .filter(|v| v.causality == Causality::Input)
-            .filter(|v| matches!(&v.ty, VarType::Real(r) if !(r.get)(self).is_finite()))
+            .filter(|v| matches!(&v.ty, VarType::Real(r) if !r.get.read(self).is_finite()))
             .map(|v| v.name)
             .collect();
         let h = self.out.health;

@@ -14,6 +14,7 @@ use uam_fmi::{Fmi2Model, Logger, ScalarVariable, StepError, StepOutcome, UnitDef
 use uam_plant::loss::{LossMonitor, LossReason};
 use uam_plant::{Plant, PlantError, PlantInputs, PlantParams, TruthRow};
 
+use crate::actuator;
 use crate::units::{self, g_inv_unit};
 
 /// The plant FMU: parameters, held inputs, the plant and its truth outputs.
@@ -155,14 +156,22 @@ impl PlantFmu {
 
     /// Before initialization, a parameter or input changed: rebuild so that outputs read in
     /// initialization mode reflect it (a failure is reported by `fmi2ExitInitializationMode`).
+    #[inline]
     fn changed(&mut self) -> Result<(), String> {
         if !self.initialized {
-            if let Ok(plant) = self.build() {
-                self.truth = plant.truth_row();
-                self.plant = plant;
-            }
+            self.rebuild_uninitialized();
         }
         Ok(())
+    }
+
+    /// [`Self::changed`] before initialization: the plant built from the new values.
+    #[cold]
+    #[inline(never)]
+    fn rebuild_uninitialized(&mut self) {
+        if let Ok(plant) = self.build() {
+            self.truth = plant.truth_row();
+            self.plant = plant;
+        }
     }
 }
 
@@ -199,54 +208,68 @@ fn set_reference<const I: usize>(m: &mut P, v: f64) -> Result<(), String> {
     m.ref_given[I] = true;
     Ok(())
 }
-fn gyro<const I: usize>(m: &P) -> f64 {
-    m.plant.sensors().gyro[I]
+fn gyro<const I: usize>(m: &P) -> &f64 {
+    &m.plant.sensors().gyro[I]
 }
-fn accel<const I: usize>(m: &P) -> f64 {
-    m.plant.sensors().accel[I]
+fn accel<const I: usize>(m: &P) -> &f64 {
+    &m.plant.sensors().accel[I]
 }
-fn act<const I: usize>(m: &P) -> f64 {
-    m.plant.sensors().actuators.to_array()[I]
+fn act<const I: usize>(m: &P) -> &f64 {
+    actuator::<I>(&m.plant.sensors().actuators)
 }
-fn pos<const I: usize>(m: &P) -> f64 {
-    m.plant.sensors().position[I]
+fn pos<const I: usize>(m: &P) -> &f64 {
+    &m.plant.sensors().position[I]
 }
-fn vel<const I: usize>(m: &P) -> f64 {
-    m.plant.sensors().velocity[I]
+fn vel<const I: usize>(m: &P) -> &f64 {
+    &m.plant.sensors().velocity[I]
 }
-fn euler<const I: usize>(m: &P) -> f64 {
-    m.plant.sensors().euler[I]
+fn euler<const I: usize>(m: &P) -> &f64 {
+    &m.plant.sensors().euler[I]
 }
-fn joint<const I: usize>(m: &P) -> f64 {
-    m.plant.sensors().q[I]
+fn joint<const I: usize>(m: &P) -> &f64 {
+    &m.plant.sensors().q[I]
 }
-fn t_pos<const I: usize>(m: &P) -> f64 {
-    m.truth.position[I]
+fn t_pos<const I: usize>(m: &P) -> &f64 {
+    &m.truth.position[I]
 }
-fn t_euler<const I: usize>(m: &P) -> f64 {
-    m.truth.euler[I]
+fn t_euler<const I: usize>(m: &P) -> &f64 {
+    &m.truth.euler[I]
 }
-fn t_omega<const I: usize>(m: &P) -> f64 {
-    m.truth.omega[I]
+fn t_omega<const I: usize>(m: &P) -> &f64 {
+    &m.truth.omega[I]
 }
-fn t_acc<const I: usize>(m: &P) -> f64 {
-    m.truth.acc[I]
+fn t_acc<const I: usize>(m: &P) -> &f64 {
+    &m.truth.acc[I]
 }
-fn t_q<const I: usize>(m: &P) -> f64 {
-    m.truth.q[I]
+fn t_q<const I: usize>(m: &P) -> &f64 {
+    &m.truth.q[I]
 }
-fn t_r_off<const I: usize>(m: &P) -> f64 {
-    m.truth.r_off[I]
+fn t_r_off<const I: usize>(m: &P) -> &f64 {
+    &m.truth.r_off[I]
 }
-fn t_g_inv<const I: usize, const J: usize>(m: &P) -> f64 {
-    m.truth.g_inv[(I, J)]
+fn t_g_inv<const I: usize, const J: usize>(m: &P) -> &f64 {
+    &m.truth.g_inv[(I, J)]
 }
 
-const fn output(vr: u32, name: &'static str, get: fn(&P) -> f64, unit: &'static str, d: &'static str) -> V {
-    V::real(vr, name, get).output().unit(unit).description(d)
+/// The `f64` place of an output (a field path: see [`ScalarVariable::real_field`]).
+type Field = fn(&P) -> &f64;
+
+/// A Real output read at its place `get` in the model.
+///
+/// # Safety
+/// `get` is a field path into `PlantFmu` ([`ScalarVariable::real_field`]).
+const unsafe fn output(vr: u32, name: &'static str, get: Field, unit: &'static str, d: &'static str) -> V {
+    // SAFETY: forwarded to the caller.
+    unsafe { V::real_field(vr, name, get) }
+        .output()
+        .unit(unit)
+        .description(d)
 }
-const fn g_inv_var(vr: u32, i: usize, j: usize, get: fn(&P) -> f64) -> V {
-    V::real(vr, p::G_TRUE_INV[i][j], get)
+/// # Safety
+/// As for [`output`].
+const unsafe fn g_inv_var(vr: u32, i: usize, j: usize, get: Field) -> V {
+    // SAFETY: forwarded to the caller.
+    unsafe { V::real_field(vr, p::G_TRUE_INV[i][j], get) }
         .output()
         .unit(g_inv_unit(j))
         .description(
@@ -351,8 +374,11 @@ pub mod vr {
 
 /// The variable table of `UamPlant`: the single declaration of every variable.
 /// Value reference = index.
+// SAFETY (the `unsafe` helpers `output`, `g_inv_var`): every place passed to them is a path of
+// struct fields and constant indices into `PlantFmu` (`truth`, and `plant`'s `sensors`, which
+// `Plant::sensors` returns: plain structs, arrays and an nalgebra matrix stored inline).
 #[rustfmt::skip]
-pub static VARIABLES: [V; 98] = [
+pub static VARIABLES: [V; 98] = unsafe { [
     // Inputs: actuator commands (same names as the controller's outputs).
     cmd_input(0, p::CMD_ACT[0], 0, cmd::<0>, "rad/s"),
     cmd_input(1, p::CMD_ACT[1], 1, cmd::<1>, "rad/s"),
@@ -421,7 +447,7 @@ pub static VARIABLES: [V; 98] = [
     output(55, p::TRUTH_R_OFF[0], t_r_off::<0>, "m", T_R_OFF),
     output(56, p::TRUTH_R_OFF[1], t_r_off::<1>, "m", T_R_OFF),
     output(57, p::TRUTH_R_OFF[2], t_r_off::<2>, "m", T_R_OFF),
-    output(vr::TRUTH_MASS, p::TRUTH_MASS, |m| m.truth.mass, "kg",
+    output(vr::TRUTH_MASS, p::TRUTH_MASS, |m| &m.truth.mass, "kg",
         "Total mass of vehicle, arm and held payload (the payload's is the parameter payload_mass)"),
     V::boolean(vr::LOST_CONTROL, p::TRUTH_LOST_CONTROL, |m| m.lost.is_some())
         .output()
@@ -558,7 +584,7 @@ pub static VARIABLES: [V; 98] = [
         .description("true: a step that ends with truth.pU < 0 is undone and fmi2DoStep returns fmi2Discard with \
                       fmi2GetBooleanStatus(fmi2Terminated) = true. false (default): ground contact is not modelled, the \
                       vehicle flies through z = 0 and the step completes with a warning the first time"),
-];
+] };
 
 /// The description attribute of `UamPlant`.
 pub const DESCRIPTION: &str = "Navig8 tilt-rotor UAV with a 3-DoF planar arm and a payload (floating-base multibody \

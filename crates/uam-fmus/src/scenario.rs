@@ -361,7 +361,7 @@ mod tests {
             let VarType::Real(r) = &v.ty else {
                 panic!("{} is not Real", v.name)
             };
-            assert_eq!((r.get)(&m), *s, "{}", v.name);
+            assert_eq!(r.get.read(&m), *s, "{}", v.name);
         }
     }
 
@@ -400,8 +400,8 @@ mod tests {
         let VarType::Real(speed) = &VARIABLES[vr::ARM_SPEED as usize].ty else {
             panic!()
         };
-        (speed.set.unwrap())(&mut m, 2.0).unwrap();
-        assert!((speed.set.unwrap())(&mut m, 0.5).is_err(), "too slow for pickup");
+        speed.set.unwrap().apply(&mut m, 2.0).unwrap();
+        assert!(speed.set.unwrap().apply(&mut m, 0.5).is_err(), "too slow for pickup");
         assert!((k.set.unwrap())(&mut m, 7).is_err());
         let native = Scenario {
             arm_speed: 2.0,
@@ -414,7 +414,7 @@ mod tests {
             let VarType::Real(r) = &VARIABLES[i].ty else {
                 unreachable!()
             };
-            (r.get)(m)
+            r.get.read(m)
         };
         for n in 0..=17500 {
             let t = n as f64 * dt;

@@ -155,7 +155,7 @@ type GetStep<M> = Fast<fn(&M) -> f64>;
 struct SetStep<M> {
     lo: f64,
     hi: f64,
-    set: Fast<fn(&mut M, f64) -> Result<(), String>>,
+    set: Fast<RealSetFn<M>>,
 }
 
 impl<M> Clone for SetStep<M> {
@@ -260,8 +260,11 @@ enum Fast<F> {
 /// Getters of Real variables by value reference.
 type RealGetters<M> = Box<[Option<Fast<fn(&M) -> f64>>]>;
 
+/// A model's setter of a Real variable.
+type RealSetFn<M> = fn(&mut M, f64) -> Result<(), String>;
+
 /// Setters of Real variables by value reference.
-type RealSetters<M> = Box<[Option<Fast<fn(&mut M, f64) -> Result<(), String>>>]>;
+type RealSetters<M> = Box<[Option<Fast<RealSetFn<M>>>]>;
 
 /// The byte offset of `place` in `m`, if it lies inside `m` (a field of the model, not a
 /// place behind a pointer) at an `f64`'s alignment.
@@ -269,7 +272,7 @@ fn offset_in<M>(m: &M, place: *const f64) -> Option<usize> {
     let at = place as usize;
     let offset = at.checked_sub(m as *const M as usize)?;
     let fits = offset.checked_add(std::mem::size_of::<f64>())? <= std::mem::size_of::<M>();
-    (fits && at % std::mem::align_of::<f64>() == 0).then_some(offset)
+    (fits && at.is_multiple_of(std::mem::align_of::<f64>())).then_some(offset)
 }
 
 /// The `f64` at byte `offset` of `m`.

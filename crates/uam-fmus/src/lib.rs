@@ -273,6 +273,30 @@ pub fn write_scenario_fmu_from(out_dir: &Path, scenario_lib: &Path) -> io::Resul
     package::<ScenarioFmu>(out_dir, SCENARIO_FMU, &libs, SCENARIO_DESIGN)
 }
 
+/// Element `I` of the actuator set `a` (ω1, ω2, ω3, α1, α3: the order of
+/// [`Actuators::to_array`](uam_core::mixer::Actuators::to_array)), as a place: a field path for
+/// [`uam_fmi::ScalarVariable::real_field`].
+pub(crate) fn actuator<const I: usize>(a: &uam_core::mixer::Actuators) -> &f64 {
+    match I {
+        0 => &a.omega1,
+        1 => &a.omega2,
+        2 => &a.omega3,
+        3 => &a.alpha1,
+        _ => &a.alpha3,
+    }
+}
+
+/// [`actuator`], to write into.
+pub(crate) fn actuator_mut<const I: usize>(a: &mut uam_core::mixer::Actuators) -> &mut f64 {
+    match I {
+        0 => &mut a.omega1,
+        1 => &mut a.omega2,
+        2 => &mut a.omega3,
+        3 => &mut a.alpha1,
+        _ => &mut a.alpha3,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -341,29 +365,5 @@ mod tests {
                 );
             }
         }
-    }
-}
-
-/// Element `I` of the actuator set `a` (ω1, ω2, ω3, α1, α3: the order of
-/// [`Actuators::to_array`](uam_core::mixer::Actuators::to_array)), as a place: a field path for
-/// [`uam_fmi::ScalarVariable::real_field`].
-pub(crate) fn actuator<const I: usize>(a: &uam_core::mixer::Actuators) -> &f64 {
-    match I {
-        0 => &a.omega1,
-        1 => &a.omega2,
-        2 => &a.omega3,
-        3 => &a.alpha1,
-        _ => &a.alpha3,
-    }
-}
-
-/// [`actuator`], to write into.
-pub(crate) fn actuator_mut<const I: usize>(a: &mut uam_core::mixer::Actuators) -> &mut f64 {
-    match I {
-        0 => &mut a.omega1,
-        1 => &mut a.omega2,
-        2 => &mut a.omega3,
-        3 => &mut a.alpha1,
-        _ => &mut a.alpha3,
     }
 }

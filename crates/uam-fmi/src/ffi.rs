@@ -44,7 +44,7 @@ use serde::{Deserialize, Serialize};
 use crate::logging::Logger;
 use crate::state_machine::{Function, State};
 use crate::types::*;
-use crate::variables::{find, is_sorted_by_vr, BaseType, RealGet, RealSet, RealVar, ScalarVariable, VarType};
+use crate::variables::{find, is_sorted_by_vr, BaseType, RealVar, ScalarVariable, VarType};
 use crate::{Fmi2Model, StepError, StepOutcome};
 
 /// Relative tolerance for comparing `currentCommunicationPoint` with the instance's time.
@@ -231,7 +231,12 @@ impl<S: Copy> Plans<S> {
     ) -> Option<usize> {
         let i = self.next;
         let plan = &mut self.plans[i];
-        if vrs.is_empty() || vrs.len() > plan.vrs.capacity() || !vrs.iter().all(|&r| step(r).is_some()) {
+        let room = plan
+            .vrs
+            .capacity()
+            .min(plan.steps.capacity())
+            .min(plan.offsets.capacity());
+        if vrs.is_empty() || vrs.len() > room || !vrs.iter().all(|&r| step(r).is_some()) {
             return None;
         }
         plan.vrs.clear();
@@ -278,8 +283,9 @@ fn offset_in<M>(m: &M, place: *const f64) -> Option<usize> {
 /// The `f64` at byte `offset` of `m`.
 ///
 /// # Safety
-/// `offset` must come from [`offset_in`] for the place a [`RealGet::Field`] or
-/// [`RealSet::Field`] returned on a value of `M`: by their contract the same place holds an
+/// `offset` must come from [`offset_in`] for the place that the field function of a
+/// [`ScalarVariable::real_field`] or [`ScalarVariable::setter_field`] returned on a value of
+/// `M`: by their contract the same place holds an
 /// `f64` in every value of `M`.
 #[inline(always)]
 unsafe fn read_at<M>(m: &M, offset: usize) -> f64 {
@@ -299,20 +305,25 @@ unsafe fn write_at<M>(m: &mut M, offset: usize, x: f64) {
 
 /// The hot paths' getters of the Real variables of `model`'s table.
 fn real_getters<M: Fmi2Model>(model: &M) -> RealGetters<M> {
-    real_by_vr(M::variables(), |r| match r.get {
-        RealGet::Value(get) => Some(Fast::Call(get)),
-        RealGet::Field(field) => offset_in(model, field(model)).map(Fast::At),
+    real_by_vr(M::variables(), |r| match (r.get.function(), r.get.field()) {
+        (Some(get), _) => Some(Fast::Call(get)),
+        (None, Some(field)) => offset_in(model, field(model)).map(Fast::At),
+        (None, None) => None,
     })
 }
 
 /// The hot paths' setters of the Real variables of `model`'s table (`model` is only used
 /// to find the offsets of the fields).
 fn real_setters<M: Fmi2Model>(model: &mut M) -> RealSetters<M> {
-    real_by_vr(M::variables(), |r| match r.set? {
-        RealSet::Call(set) => Some(Fast::Call(set)),
-        RealSet::Field(field) => {
-            let place: *const f64 = field(model);
-            offset_in(model, place).map(Fast::At)
+    real_by_vr(M::variables(), |r| {
+        let set = r.set?;
+        match (set.function(), set.field()) {
+            (Some(set), _) => Some(Fast::Call(set)),
+            (None, Some(field)) => {
+                let place: *const f64 = field(model);
+                offset_in(model, place).map(Fast::At)
+            }
+            (None, None) => None,
         }
     })
 }
@@ -968,9 +979,11 @@ fn lookup_failed<M>(
     }
 }
 
-/// The common body of the four getters: `fast` gives the hot path's getter of a value
-/// reference (`None` for the types without such a table); a value reference without one is
-/// looked up in the variable table, and `read` gets the value of a variable of the right type.
+/// The common body of the four getters: `planned` may answer the whole call from the
+/// instance's plan for this vr list (`fmi2GetReal`); otherwise `fast` gives the hot path's
+/// getter of a value reference (`None` for the types without such a table); a value
+/// reference without one is looked up in the variable table, and `read` gets the value of a
+/// variable of the right type.
 ///
 /// # Safety
 /// See the [module documentation](self).
@@ -1179,6 +1192,11 @@ pub unsafe fn fmi2_get_string<M: Fmi2Model>(
 /// causality, variability and initial, then `check` with its message).
 /// The setters then run: the one `fast_set` gives by value reference (`None` for the types
 /// without such a table), else `apply` calls the variable table's.
+///
+/// Before all that, `planned` may take the whole call from the instance's plan for this vr
+/// list (`fmi2SetReal`: every value checked against its interval before any is set, then set
+/// at its field offset or by its setter); it returns [`Planned::No`] with nothing changed when
+/// the state does not accept inputs, the list has no plan or a value needs the full check.
 ///
 /// # Safety
 /// See the [module documentation](self).

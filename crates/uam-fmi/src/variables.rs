@@ -171,12 +171,13 @@ pub type BooleanSetter<M> = fn(&mut M, bool) -> Result<(), String>;
 /// Setter of a String variable (the harness has checked it is UTF-8).
 pub type StringSetter<M> = fn(&mut M, &CStr) -> Result<(), String>;
 
-/// How a Real variable is read.
-pub enum RealGet<M: 'static> {
-    /// A function computes the value.
+/// How a Real variable is read: a function, or an `f64` place of the model
+/// ([`ScalarVariable::real_field`], the only way to make one: its `unsafe` contract is what
+/// lets the `fmi2GetReal` hot path read the place at its offset, without a call).
+pub struct RealGet<M: 'static>(Get<M>);
+
+enum Get<M: 'static> {
     Value(fn(&M) -> f64),
-    /// The value is an `f64` place of the model ([`ScalarVariable::real_field`]): the
-    /// `fmi2GetReal` hot path reads it at its offset in the model, without a call.
     Field(fn(&M) -> &f64),
 }
 
@@ -186,25 +187,52 @@ impl<M> Clone for RealGet<M> {
     }
 }
 impl<M> Copy for RealGet<M> {}
+impl<M> Clone for Get<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M> Copy for Get<M> {}
 
 impl<M> RealGet<M> {
+    /// A function computes the value.
+    pub const fn value(get: fn(&M) -> f64) -> Self {
+        RealGet(Get::Value(get))
+    }
+
     /// The value in `m`.
     #[inline]
     pub fn read(&self, m: &M) -> f64 {
-        match self {
-            RealGet::Value(get) => get(m),
-            RealGet::Field(field) => *field(m),
+        match self.0 {
+            Get::Value(get) => get(m),
+            Get::Field(field) => *field(m),
+        }
+    }
+
+    /// The function, if the value is computed by one.
+    pub(crate) fn function(&self) -> Option<fn(&M) -> f64> {
+        match self.0 {
+            Get::Value(get) => Some(get),
+            Get::Field(_) => None,
+        }
+    }
+
+    /// The place, if the variable is a field declared with [`ScalarVariable::real_field`].
+    pub(crate) fn field(&self) -> Option<fn(&M) -> &f64> {
+        match self.0 {
+            Get::Value(_) => None,
+            Get::Field(field) => Some(field),
         }
     }
 }
 
-/// How a Real variable is written.
-pub enum RealSet<M: 'static> {
-    /// A function takes the value (and may refuse it or do more).
+/// How a Real variable is written: a function, or an `f64` place of the model that only
+/// stores the value ([`ScalarVariable::setter_field`], the only way to make one: its `unsafe`
+/// contract is what lets the `fmi2SetReal` hot path write the place at its offset).
+pub struct RealSet<M: 'static>(Set<M>);
+
+enum Set<M: 'static> {
     Call(RealSetter<M>),
-    /// The value is stored in an `f64` place of the model and nothing else happens
-    /// ([`ScalarVariable::setter_field`]): the `fmi2SetReal` hot path writes it at its offset
-    /// in the model, without a call.
     Field(fn(&mut M) -> &mut f64),
 }
 
@@ -214,17 +242,44 @@ impl<M> Clone for RealSet<M> {
     }
 }
 impl<M> Copy for RealSet<M> {}
+impl<M> Clone for Set<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M> Copy for Set<M> {}
 
 impl<M> RealSet<M> {
+    /// A function takes the value (and may refuse it or do more).
+    pub const fn call(set: RealSetter<M>) -> Self {
+        RealSet(Set::Call(set))
+    }
+
     /// Writes `x` into `m`.
     #[inline]
     pub fn apply(&self, m: &mut M, x: f64) -> Result<(), String> {
-        match self {
-            RealSet::Call(set) => set(m, x),
-            RealSet::Field(field) => {
+        match self.0 {
+            Set::Call(set) => set(m, x),
+            Set::Field(field) => {
                 *field(m) = x;
                 Ok(())
             }
+        }
+    }
+
+    /// The function, if a function takes the value.
+    pub(crate) fn function(&self) -> Option<RealSetter<M>> {
+        match self.0 {
+            Set::Call(set) => Some(set),
+            Set::Field(_) => None,
+        }
+    }
+
+    /// The place, if the variable's setter was declared with [`ScalarVariable::setter_field`].
+    pub(crate) fn field(&self) -> Option<fn(&mut M) -> &mut f64> {
+        match self.0 {
+            Set::Call(_) => None,
+            Set::Field(field) => Some(field),
         }
     }
 }
@@ -410,7 +465,7 @@ impl<M: 'static> ScalarVariable<M> {
 
     /// A Real variable, initially `local` and `continuous`.
     pub const fn real(value_reference: u32, name: &'static str, get: fn(&M) -> f64) -> Self {
-        Self::real_with(value_reference, name, RealGet::Value(get))
+        Self::real_with(value_reference, name, RealGet::value(get))
     }
 
     /// A Real variable stored in an `f64` place of the model, which `field` returns, initially
@@ -423,7 +478,7 @@ impl<M: 'static> ScalarVariable<M> {
     /// union payload (whose layout changes with the value). A place outside `M` (behind a
     /// `Box`, say) is allowed: the harness then calls `field`.
     pub const unsafe fn real_field(value_reference: u32, name: &'static str, field: fn(&M) -> &f64) -> Self {
-        Self::real_with(value_reference, name, RealGet::Field(field))
+        Self::real_with(value_reference, name, RealGet(Get::Field(field)))
     }
 
     const fn real_with(value_reference: u32, name: &'static str, get: RealGet<M>) -> Self {
@@ -527,7 +582,7 @@ impl<M: 'static> ScalarVariable<M> {
 
     /// Setter of a Real variable.
     pub const fn setter(self, set: RealSetter<M>) -> Self {
-        self.real_setter(RealSet::Call(set))
+        self.real_setter(RealSet::call(set))
     }
 
     /// A Real variable whose setter only stores the value in the `f64` place of the model that
@@ -538,7 +593,7 @@ impl<M: 'static> ScalarVariable<M> {
     /// As for [`Self::real_field`]: `field` must return the same `f64` place in every value
     /// of `M`, never inside an enum or union payload.
     pub const unsafe fn setter_field(self, field: fn(&mut M) -> &mut f64) -> Self {
-        self.real_setter(RealSet::Field(field))
+        self.real_setter(RealSet(Set::Field(field)))
     }
 
     const fn real_setter(self, set: RealSet<M>) -> Self {

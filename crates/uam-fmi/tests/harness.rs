@@ -619,6 +619,9 @@ static FIELDED_VARIABLES: [F; 6] = unsafe {
             .max(1.0),
         F::real(2, "u2", |m| m.a[2])
             .setter(|m, v| {
+                if v == 13.0 {
+                    return Err("13 is refused".to_owned());
+                }
                 m.a[2] = v;
                 Ok(())
             })
@@ -736,6 +739,22 @@ fn plans_follow_the_vr_lists() {
     assert_eq!(set(c, &[0, 1], &[2.0, 0.5]), fmi2Status::OK);
     assert_eq!(set(c, &[0, 1], &[4.0, 1.5]), fmi2Status::Error);
     assert_eq!(get(c, &[0, 1]), [2.0, 0.5]);
+    unsafe { ffi::fmi2_free_instance::<Fielded>(c) };
+    // After fmi2Reset the plans still hold (they depend on the variable table only).
+    let c = fielded();
+    assert_eq!(set(c, &[2, 0], &[0.5, 1.5]), fmi2Status::OK);
+    unsafe {
+        assert_eq!(ffi::fmi2_reset::<Fielded>(c), fmi2Status::OK);
+        assert_eq!(ffi::fmi2_enter_initialization_mode::<Fielded>(c), fmi2Status::OK);
+        assert_eq!(ffi::fmi2_exit_initialization_mode::<Fielded>(c), fmi2Status::OK);
+    }
+    assert_eq!(get(c, &[2, 0]), [0.0, 0.0]);
+    assert_eq!(set(c, &[2, 0], &[0.25, 0.75]), fmi2Status::OK);
+    assert_eq!(get(c, &[0, 1, 2]), [0.75, 0.0, 0.25]);
+    // A setter that refuses a value on a planned list: fmi2Error, as on the table path (the
+    // values before it in the list were set, the model's setters run in order).
+    assert_eq!(set(c, &[0, 2], &[7.0, 13.0]), fmi2Status::Error);
+    assert_eq!(get(c, &[0, 2]), [7.0, 0.25]);
     unsafe { ffi::fmi2_free_instance::<Fielded>(c) };
 }
 

@@ -262,6 +262,49 @@ enum Fast<F> {
     Call(F),
 }
 
+impl<F> Fast<F> {
+    /// The byte offset, for a field.
+    fn offset(&self) -> Option<usize> {
+        match *self {
+            Fast::At(offset) => Some(offset),
+            Fast::Call(_) => None,
+        }
+    }
+}
+
+impl<M> Fast<fn(&M) -> f64> {
+    /// The value in `m`.
+    ///
+    /// # Safety
+    /// An `At` offset comes from [`real_getters`] for this `M`.
+    #[inline(always)]
+    unsafe fn read(self, m: &M) -> f64 {
+        match self {
+            // SAFETY: the offset of a `real_field` (forwarded contract).
+            Fast::At(offset) => unsafe { read_at(m, offset) },
+            Fast::Call(get) => get(m),
+        }
+    }
+}
+
+impl<M> Fast<RealSetFn<M>> {
+    /// Sets `x` in `m`.
+    ///
+    /// # Safety
+    /// An `At` offset comes from [`real_setters`] for this `M`.
+    #[inline(always)]
+    unsafe fn write(self, m: &mut M, x: f64) -> Result<(), String> {
+        match self {
+            Fast::At(offset) => {
+                // SAFETY: the offset of a `setter_field` (forwarded contract).
+                unsafe { write_at(m, offset, x) };
+                Ok(())
+            }
+            Fast::Call(set) => set(m, x),
+        }
+    }
+}
+
 /// Getters of Real variables by value reference.
 type RealGetters<M> = Box<[Option<Fast<fn(&M) -> f64>>]>;
 
@@ -1052,25 +1095,16 @@ pub unsafe fn fmi2_get_real<M: Fmi2Model>(
             vr,
             nvr,
             value,
-            |fast, m, r| match fast.real_getters.get(r as usize).copied().flatten()? {
-                // SAFETY: the offset of a `real_field` (`real_getters`).
-                Fast::At(offset) => Some(read_at(m, offset)),
-                Fast::Call(get) => Some(get(m)),
-            },
+            // SAFETY: the instance's own tables (`real_getters`).
+            |fast, m, r| Some(fast.real_getters.get(r as usize).copied().flatten()?.read(m)),
             |ty, m| match ty {
                 VarType::Real(r) => Some(r.get.read(m)),
                 _ => None,
             },
             |fast, m, vrs, values| {
                 let getters = &fast.real_getters;
-                let at = |s: &GetStep<M>| match *s {
-                    Fast::At(offset) => Some(offset),
-                    Fast::Call(_) => None,
-                };
-                let Some(plan) = fast
-                    .get_plans
-                    .get(vrs, |r| getters.get(r as usize).copied().flatten(), at, |_| false)
-                else {
+                let step = |r: fmi2ValueReference| getters.get(r as usize).copied().flatten();
+                let Some(plan) = fast.get_plans.get(vrs, step, GetStep::offset, |_| false) else {
                     return false;
                 };
                 if plan.all_at {
@@ -1081,11 +1115,8 @@ pub unsafe fn fmi2_get_real<M: Fmi2Model>(
                     return true;
                 }
                 for (step, out) in plan.steps.iter().zip(values) {
-                    *out = match *step {
-                        // SAFETY: the offset of a `real_field` (`real_getters`).
-                        Fast::At(offset) => read_at(m, offset),
-                        Fast::Call(get) => get(m),
-                    };
+                    // SAFETY: the instance's own tables (`real_getters`).
+                    *out = step.read(m);
                 }
                 true
             },
@@ -1341,14 +1372,8 @@ pub unsafe fn fmi2_set_real<M: Fmi2Model>(
             nvr,
             value,
             Some,
-            |fast, m, r, x| match fast.real_setters.get(r as usize).copied().flatten()? {
-                Fast::At(offset) => {
-                    // SAFETY: the offset of a `setter_field` (`real_setters`).
-                    write_at(m, offset, x);
-                    Some(Ok(()))
-                }
-                Fast::Call(set) => Some(set(m, x)),
-            },
+            // SAFETY: the instance's own tables (`real_setters`).
+            |fast, m, r, x| Some(fast.real_setters.get(r as usize).copied().flatten()?.write(m, x)),
             |ty, x| match ty {
                 VarType::Real(r) => {
                     if !x.is_finite() && !r.accepts_non_finite {
@@ -1379,10 +1404,7 @@ pub unsafe fn fmi2_set_real<M: Fmi2Model>(
                         set,
                     })
                 };
-                let at = |s: &SetStep<M>| match s.set {
-                    Fast::At(offset) => Some(offset),
-                    Fast::Call(_) => None,
-                };
+                let at = |s: &SetStep<M>| s.set.offset();
                 let free = |s: &SetStep<M>| s.lo == f64::NEG_INFINITY && s.hi == f64::INFINITY;
                 let Some(plan) = fast.set_plans.get(vrs, step, at, free) else {
                     return Planned::No;
@@ -1399,14 +1421,9 @@ pub unsafe fn fmi2_set_real<M: Fmi2Model>(
                     return Planned::Done;
                 }
                 for ((s, &x), &r) in steps.iter().zip(values).zip(vrs) {
-                    match s.set {
-                        // SAFETY: the offset of a `setter_field` (`real_setters`).
-                        Fast::At(offset) => write_at(m, offset, x),
-                        Fast::Call(set) => {
-                            if let Err(why) = set(m, x) {
-                                return Planned::Failed(r, why);
-                            }
-                        }
+                    // SAFETY: the instance's own tables (`real_setters`).
+                    if let Err(why) = s.set.write(m, x) {
+                        return Planned::Failed(r, why);
                     }
                 }
                 Planned::Done

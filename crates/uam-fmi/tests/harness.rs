@@ -421,12 +421,13 @@ impl Fmi2Model for Ranged {
     }
 }
 
-/// A `Ranged` instance in state 0 (Instantiated), 1 (InitializationMode) or 2 (StepComplete).
-fn ranged_in(state: usize) -> fmi2Component {
-    let guid = CString::new(Ranged::GUID).unwrap();
+/// An instance of `M` in state 0 (Instantiated), 1 (InitializationMode) or 2 (StepComplete).
+fn instance_in<M: Fmi2Model>(state: usize) -> fmi2Component {
+    let guid = CString::new(M::GUID).unwrap();
+    let name = CString::new(M::MODEL_IDENTIFIER).unwrap();
     let c = unsafe {
-        ffi::fmi2_instantiate::<Ranged>(
-            c"ranged".as_ptr(),
+        ffi::fmi2_instantiate::<M>(
+            name.as_ptr(),
             FMI2_CO_SIMULATION,
             guid.as_ptr(),
             ptr::null(),
@@ -438,13 +439,18 @@ fn ranged_in(state: usize) -> fmi2Component {
     assert!(!c.is_null());
     unsafe {
         if state >= 1 {
-            assert_eq!(ffi::fmi2_enter_initialization_mode::<Ranged>(c), fmi2Status::OK);
+            assert_eq!(ffi::fmi2_enter_initialization_mode::<M>(c), fmi2Status::OK);
         }
         if state >= 2 {
-            assert_eq!(ffi::fmi2_exit_initialization_mode::<Ranged>(c), fmi2Status::OK);
+            assert_eq!(ffi::fmi2_exit_initialization_mode::<M>(c), fmi2Status::OK);
         }
     }
     c
+}
+
+/// A `Ranged` instance in state 0 (Instantiated), 1 (InitializationMode) or 2 (StepComplete).
+fn ranged_in(state: usize) -> fmi2Component {
+    instance_in::<Ranged>(state)
 }
 
 /// Every value reference (including the gaps and those past the table) × Real values at,
@@ -660,25 +666,9 @@ impl Fmi2Model for Fielded {
     }
 }
 
+/// A `Fielded` instance in StepComplete.
 fn fielded() -> fmi2Component {
-    let guid = CString::new(Fielded::GUID).unwrap();
-    let c = unsafe {
-        ffi::fmi2_instantiate::<Fielded>(
-            c"fielded".as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            ptr::null(),
-            &NO_LOGGER,
-            FMI2_FALSE,
-            FMI2_FALSE,
-        )
-    };
-    assert!(!c.is_null());
-    unsafe {
-        assert_eq!(ffi::fmi2_enter_initialization_mode::<Fielded>(c), fmi2Status::OK);
-        assert_eq!(ffi::fmi2_exit_initialization_mode::<Fielded>(c), fmi2Status::OK);
-    }
-    c
+    instance_in::<Fielded>(2)
 }
 
 fn set(c: fmi2Component, vrs: &[u32], x: &[f64]) -> fmi2Status {
